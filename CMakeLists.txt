@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(TriaxCal
+    VERSION 0.1.0
+    DESCRIPTION "Simultaneous 3-axis vibration calibration of MEMS accelerometers"
+    LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_AUTOMOC ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRIAXCAL_WERROR "Treat compiler warnings as errors" ON)
+option(TRIAXCAL_BUILD_TESTS "Build the test suite" ON)
+option(TRIAXCAL_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+set(SANITIZE "" CACHE STRING "Semicolon-separated sanitizers for every target, e.g. address;undefined")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TriaxcalWarnings)
+
+if(SANITIZE)
+    list(JOIN SANITIZE "," _sanitizers)
+    add_compile_options(-fsanitize=${_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=${_sanitizers})
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+
+add_subdirectory(core/engine)
+add_subdirectory(core/rig)
+add_subdirectory(app)
+
+if(TRIAXCAL_BUILD_TESTS)
+    enable_testing()
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,71 @@
+// Probability distributions of JCGM 101:2008 §6.4 and a reproducible random number source.
+#pragma once
+
+#include <triaxcal/engine/result.hpp>
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace triaxcal::engine {
+
+enum class DistributionKind {
+    constant,
+    normal,                ///< §6.4.7: mean, sd
+    rectangular,           ///< §6.4.2: low, high
+    trapezoidal,           ///< §6.4.4: low, high, beta (ratio of top to base width)
+    curvilinear_trapezoid, ///< §6.4.3: mean, halfwidth, d (half-width of the limits' range)
+    triangular,            ///< §6.4.5: low, high (symmetric)
+    arcsine,               ///< §6.4.6: mean, halfwidth (U-shaped)
+    student_t,             ///< §6.4.9: mean, scale, dof
+    exponential,           ///< §6.4.10: mean
+    gamma,                 ///< §6.4.11: shape, scale
+};
+
+std::string_view to_string(DistributionKind kind);
+
+/// A distribution with its parameters. Build with the named constructors, which validate.
+struct Distribution {
+    DistributionKind kind = DistributionKind::constant;
+    double a = 0.0; ///< first parameter (see DistributionKind)
+    double b = 0.0; ///< second parameter
+    double c = 0.0; ///< third parameter
+
+    static Distribution constant(double value);
+    static Result<Distribution> normal(double mean, double sd);
+    static Result<Distribution> rectangular(double low, double high);
+    static Result<Distribution> trapezoidal(double low, double high, double beta);
+    static Result<Distribution> curvilinear_trapezoid(double mean, double halfwidth, double d);
+    static Result<Distribution> triangular(double low, double high);
+    static Result<Distribution> arcsine(double mean, double halfwidth);
+    static Result<Distribution> student_t(double mean, double scale, double dof);
+    static Result<Distribution> exponential(double mean);
+    static Result<Distribution> gamma(double shape, double scale);
+
+    double mean() const;
+    /// The standard deviation of the distribution (the input's standard uncertainty); infinite
+    /// for a t distribution with dof ≤ 2.
+    double standard_uncertainty() const;
+};
+
+/// xoshiro256++ (Blackman & Vigna), seeded through splitmix64: fast, and the same sequence for
+/// the same seed on every platform, so a Monte Carlo run can be reproduced from its seed.
+class Rng {
+public:
+    explicit Rng(std::uint64_t seed);
+    std::uint64_t next();
+    /// Uniform on the open interval (0, 1).
+    double uniform();
+    /// Standard normal (ziggurat).
+    double normal();
+    /// Advances the state by 2^128 draws: independent streams for parallel workers.
+    void jump();
+
+private:
+    std::uint64_t s_[4];
+};
+
+/// One draw from a distribution.
+double sample(const Distribution& distribution, Rng& rng);
+
+} // namespace triaxcal::engine

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds every test with address and undefined-behaviour sanitizers
+# and runs them all (ctest), then builds the benchmarks in Release and runs them briefly so
+# their throughput is printed. Exit status is non-zero when anything fails.
+set -euo pipefail
+cd "$(dirname "$(readlink -f "$0")")"
+source scripts/install-deps.sh
+install_deps
+
+jobs=${TRIAXCAL_JOBS:-$(nproc)}
+
+echo "== Sanitizer build (address, undefined) and tests"
+cmake --preset asan
+cmake --build --preset asan -j "$jobs"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp}
+ctest --preset asan -j "$jobs" ${TRIAXCAL_CTEST_ARGS:-}
+
+echo "== Release build and benchmarks (throughput only; nothing is asserted on time)"
+cmake --preset release
+cmake --build --preset release -j "$jobs"
+for bench in build/release/tests/bench/triaxcal_bench_*; do
+    [ -x "$bench" ] || continue
+    echo "-- $(basename "$bench")"
+    "$bench" --benchmark_min_time=0.05
+done

@@ -1,0 +1,1 @@
+# Engine unit tests. Each helper-free test class covers one unit of core/engine.
