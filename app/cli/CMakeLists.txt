@@ -1,0 +1,11 @@
+# triaxcal-cli: every capability of TriaxCal, headless (FORMATS.md §1). Links everything but ui.
+add_executable(triaxcal-cli
+    main.cpp
+    cli.cpp
+    command_fit.cpp
+    command_correct.cpp
+)
+target_link_libraries(triaxcal-cli PRIVATE triaxcal_rig triaxcal_engine Qt6::Core)
+target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")
+triaxcal_warnings(triaxcal-cli)
+install(TARGETS triaxcal-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,49 @@
+// Shared plumbing of triaxcal-cli's commands: the context every command gets (output streams,
+// --json, --db), exit codes of FORMATS.md §1, and option parsing helpers.
+#pragma once
+
+#include <QCommandLineParser>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+#include <QTextStream>
+
+#include <optional>
+#include <string_view>
+
+namespace triaxcal::cli {
+
+/// FORMATS.md §1: 0 success, 1 the work failed, 2 bad usage or bad input.
+enum ExitCode : int { exit_success = 0, exit_work_failed = 1, exit_bad_input = 2 };
+
+struct Context {
+    QString command;      ///< e.g. "fit"
+    QStringList args;     ///< the command's own arguments (global options removed)
+    bool json = false;    ///< --json: machine-readable JSON on stdout
+    QString db_path;      ///< --db PATH (empty: the per-user default)
+    QTextStream& out;
+    QTextStream& err;
+};
+
+inline QString to_qstring(std::string_view text) {
+    return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+/// Prints "triaxcal-cli <command>: <message>" on stderr and returns the exit code.
+int fail(Context& context, int code, const QString& message);
+
+/// Prints a JSON object (indented) on stdout.
+void print_json(Context& context, const QJsonObject& object);
+
+/// Parses the command's arguments with `parser` (which gets --help added); on a usage error
+/// prints it and returns the exit code to return, otherwise nothing.
+std::optional<int> parse_command_line(Context& context, QCommandLineParser& parser);
+
+/// A finite number from option `name`, or an error message naming the option.
+std::optional<double> number_option(const QCommandLineParser& parser, const QString& name,
+                                    QString& error);
+
+int run_fit(Context& context);
+int run_correct(Context& context);
+
+} // namespace triaxcal::cli
