@@ -9,8 +9,26 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace triaxcal::engine {
+
+enum class SpectrumWindow {
+    hann,            ///< peak finding (estimate_frequency)
+    blackman_harris, ///< 4-term, −92 dB side lobes, main lobe ±4 bins: distortion and noise
+};
+
+/// One-sided DFT (bins 0..N/2, spacing fs/N) of the windowed record, through FFTW. The
+/// window-weighted mean is removed first, so an offset (gravity) leaks into no bin. Not
+/// normalised: |X_k|² of a tone summed over its main lobe is (A/2)²·N·Σw². Also usable for
+/// plotting a record's spectrum.
+std::vector<Complex> windowed_spectrum(std::span<const double> y, SpectrumWindow window);
+
+/// The FFT length used for a record of n samples: n itself unless n has a prime factor above
+/// 1000 (a prime length makes FFTW 4-8× slower), then the largest length ≤ n with no prime
+/// factor above 13. Spectral figures use the record's first fft_length(N) samples: all, or
+/// fewer by under 2 % (N ≥ 10^3), under 0.6 % (N ≥ 10^5).
+std::size_t fft_length(std::size_t n);
 
 struct DistortionFigures {
     double thd_percent = 0.0; ///< √(Σ_{h=2..10} A_h²) / A_1, harmonics below Nyquist only

@@ -22,7 +22,10 @@ struct MemsPhasors {
     Eigen::Vector3d offsets;       ///< C of each axis (gravity), LSB
     double frequency_in_mems_clock_hz = 0.0; ///< f_fit, in the nominal-ODR time base
     double odr_measured_hz = 0.0;            ///< nominal ODR · f_exc / f_fit
-    std::array<SineFit, 3> fits;
+    double u_odr_measured_hz = 0.0;          ///< from the 4-parameter fit's u(f_fit)
+    std::array<SineFit, 3> fits;             ///< 3-parameter fits at f_fit, axes x, y, z
+    int frequency_axis = 0;                  ///< 0, 1, 2: the axis that got the 4-parameter fit
+    SineFit frequency_fit;                   ///< that 4-parameter fit
 };
 
 /// Fits the three MEMS axes at one excitation frequency. The axis with the largest output gets a

@@ -39,7 +39,10 @@ struct FitOptions {
     int max_iterations = 50;
     /// Converged when the relative frequency step falls below this.
     double frequency_tolerance = 1e-12;
-    bool compute_residual = true; ///< second pass over the data for residual and covariance
+    /// true: a second pass over the data gives the residual (and so the u) accurately. false:
+    /// one pass, residual from Σy² − pᵀ·(Jᵀy), which cancels badly when the residual is below
+    /// ~1e-6 of the signal; about twice as fast, for when only the parameters matter.
+    bool compute_residual = true;
 };
 
 /// 3-parameter fit at known frequency. Errors: fewer than 4 samples, non-finite samples,
@@ -55,5 +58,11 @@ Result<SineFit> fit_sine4(std::span<const double> y, double sample_rate_hz,
 /// Frequency of the largest spectral peak (Hann window, FFTW, interpolated between bins):
 /// the start value of a 4-parameter fit when the frequency is not known.
 Result<double> estimate_frequency(std::span<const double> y, double sample_rate_hz);
+
+/// The same, searching only the band [low_hz, high_hz] (at least the nearest bin): for a
+/// signal whose frequency is roughly known (a MEMS axis at the excitation frequency ± its ODR
+/// error) where another component, e.g. a strong harmonic or hum, could be the larger peak.
+Result<double> estimate_frequency(std::span<const double> y, double sample_rate_hz,
+                                  double low_hz, double high_hz);
 
 } // namespace triaxcal::engine
