@@ -24,7 +24,10 @@ struct PositionObservation {
 
 struct SolveOptions {
     int max_iterations = 500;
-    double tolerance = 1e-15;     ///< on the largest change of a position's phase, rad
+    /// On the phases, rad: stop when the largest change of a position's phase, or the distance
+    /// still to go that the alternation's linear rate predicts, is below it. 1e-15 is machine
+    /// precision; a Monte Carlo trial loses nothing with 1e-12 and is ~10 % faster.
+    double tolerance = 1e-15;
     double max_condition = 1e3;   ///< above it the positions are called degenerate
 };
 
@@ -41,15 +44,30 @@ struct SensitivitySolution {
 /// real and imaginary parts; θ_p = arg⟨S·A_p, o_p⟩; repeat until it settles). The common sign is
 /// fixed by positive main sensitivities. Errors name what is missing: fewer than three
 /// positions, or an axis direction the positions do not excite.
+/// The alternation converges linearly; when it slows down (strongly coupled S and θ) it is
+/// finished with a few Gauss-Newton steps on the same weighted objective, to machine precision on
+/// noise-free data (iterations counts both kinds). A cold start that explains the outputs poorly
+/// is retried with the other sign patterns of the main sensitivities, so that a sensor with an
+/// inverted axis does not trap the alternation.
 Result<SensitivitySolution> solve_sensitivity(std::span<const PositionObservation> positions,
                                               const SolveOptions& options = {});
 
-/// The condition number of the positions' excitation directions and, when it exceeds the limit,
-/// an error naming the orientation that is missing.
+/// The same, started from given phases θ_p (one per position, rad) instead of the largest output:
+/// for Monte Carlo trials, start from the unperturbed solution's theta_rad. An empty span is a
+/// cold start. (options has no default so that solve_sensitivity(positions, {}) stays
+/// unambiguous.)
+Result<SensitivitySolution> solve_sensitivity(std::span<const PositionObservation> positions,
+                                              std::span<const double> theta_start,
+                                              const SolveOptions& options);
+
+/// The condition number of the positions' excitation directions (rows Re(e^{-iψ_p}·A_p), ψ_p the
+/// phase of A_p's largest component, normalised to unit length) and, when it exceeds the limit,
+/// an error naming the orientation that is missing in the sensor frame. Fewer than three
+/// positions, non-finite values or non-positive u_outputs are errors too.
 Result<double> check_positions(std::span<const PositionObservation> positions,
                                double max_condition = 1e3);
 
-/// The paper's apparent main sensitivities of one position: |o_k| / |A_k|.
+/// The paper's apparent main sensitivities of one position: |o_k| / |A_k| (NaN where A_k = 0).
 Eigen::Vector3d apparent_sensitivity(const PositionObservation& position);
 
 struct TransverseFigures {
