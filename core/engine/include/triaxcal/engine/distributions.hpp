@@ -3,7 +3,10 @@
 
 #include <triaxcal/engine/result.hpp>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -19,7 +22,7 @@ enum class DistributionKind {
     arcsine,               ///< §6.4.6: mean, halfwidth (U-shaped)
     student_t,             ///< §6.4.9: mean, scale, dof
     exponential,           ///< §6.4.10: mean
-    gamma,                 ///< §6.4.11: shape, scale
+    gamma,                 ///< §6.4.11: shape, scale (the standard writes the rate β = 1/scale)
 };
 
 std::string_view to_string(DistributionKind kind);
@@ -42,17 +45,26 @@ struct Distribution {
     static Result<Distribution> exponential(double mean);
     static Result<Distribution> gamma(double shape, double scale);
 
+    /// The expectation (JCGM 101 §6.4); for a t distribution the location, which is the
+    /// expectation when dof > 1 and the median always.
     double mean() const;
     /// The standard deviation of the distribution (the input's standard uncertainty); infinite
     /// for a t distribution with dof ≤ 2.
     double standard_uncertainty() const;
 };
 
+/// Checks a distribution built without the named constructors (same rules and messages).
+Result<Distribution> validate(const Distribution& distribution);
+
 /// xoshiro256++ (Blackman & Vigna), seeded through splitmix64: fast, and the same sequence for
 /// the same seed on every platform, so a Monte Carlo run can be reproduced from its seed.
 class Rng {
 public:
     explicit Rng(std::uint64_t seed);
+    /// A generator with the given raw state (not all zero): for checks against the reference
+    /// implementation's published sequences.
+    static Rng from_state(const std::array<std::uint64_t, 4>& state);
+    std::array<std::uint64_t, 4> state() const;
     std::uint64_t next();
     /// Uniform on the open interval (0, 1).
     double uniform();
@@ -67,5 +79,11 @@ private:
 
 /// One draw from a distribution.
 double sample(const Distribution& distribution, Rng& rng);
+
+/// Draws into out[0], out[stride], out[2·stride], … (every index below out.size()), the same
+/// values in the same order as repeated sample() calls: one dispatch per block instead of per
+/// draw, for the Monte Carlo inner loop.
+void sample_strided(const Distribution& distribution, Rng& rng, std::span<double> out,
+                    std::size_t stride);
 
 } // namespace triaxcal::engine

@@ -47,12 +47,20 @@ struct GumOutput {
     double interval_low = 0.0;
     double interval_high = 0.0;
     std::vector<BudgetLine> budget;
+    double coverage_probability = 0.9545; ///< the p that k and the interval are for
 };
 
 struct GumOptions {
     double coverage_probability = 0.9545;
-    /// Central-difference step as a fraction of each input's u (METHOD.md §6).
+    /// Central-difference step as a fraction of each input's u (METHOD.md §6). An input with
+    /// u = 0 is differentiated with a step of ∛ε·|x| (∛ε if x = 0) so that its c is reported.
     double step_fraction = 0.01;
+    /// Adds the next-order terms of the note to JCGM 100 §5.1.2 (normal inputs):
+    /// Σ_i Σ_j [½(∂²f/∂x_i∂x_j)² + ∂f/∂x_i·∂³f/∂x_i∂x_j²]·u²(x_i)·u²(x_j), extended to output
+    /// covariances, with the derivatives by finite differences with the same steps (2n² + 2n
+    /// more model calls). Needs uncorrelated inputs. The budget lines keep the
+    /// first-order c; the extra variance is taken with infinite degrees of freedom.
+    bool higher_order = false;
 };
 
 struct GumResult {
@@ -62,9 +70,19 @@ struct GumResult {
     Eigen::MatrixXd correlation; ///< of the outputs
 };
 
-/// Evaluates the model at the input values and propagates their uncertainties.
+/// Evaluates the model at the input values and propagates their uncertainties
+/// (u²(y) = c·V·cᵀ with V = D·R·D, D = diag(u)).
 /// input_correlation: inputs × inputs, or empty for independent inputs; it must be symmetric
 /// with unit diagonal and positive semi-definite (an error names the offending pair).
+///
+/// ν_eff with correlated inputs: JCGM 100 gives Welch-Satterthwaite for independent inputs
+/// only. With a_i = c_i·u_i and g_i = Σ_j r_ij·a_j (so that u²(y) = Σ a_i·g_i), the variance of
+/// the estimate u²(y), when each u_i² is an independent estimate with ν_i degrees of freedom
+/// and the r_ij are known, is 2·Σ (a_i·g_i)²/ν_i; matching it to a scaled χ² gives
+/// ν_eff = u⁴(y) / Σ (a_i·g_i)²/ν_i. Without correlations g_i = a_i and this is eq. (G.2b).
+/// Unlike eq. (G.2b) with the correlated u(y) in the numerator it does not collapse when
+/// correlated contributions cancel (y = x₁ − x₂ with r = 0.99 and ν₁ = ν₂ = 10 gives 20).
+/// It is computed through welch_satterthwaite() with contributions √|a_i·g_i|.
 Result<GumResult> evaluate_gum(std::span<const GumInput> inputs,
                                const Eigen::MatrixXd& input_correlation,
                                std::span<const std::string> output_names,
@@ -73,7 +91,8 @@ Result<GumResult> evaluate_gum(std::span<const GumInput> inputs,
 /// k = t_{ν}((1 + p)/2); ν = ∞ gives the normal quantile (2.0 for p = 0.9545 to 3 decimals).
 double coverage_factor(double nu_eff, double coverage_probability);
 
-/// Welch-Satterthwaite ν_eff = u⁴(y) / Σ (c_i u_i)⁴/ν_i.
+/// Welch-Satterthwaite ν_eff = u⁴(y) / Σ (c_i u_i)⁴/ν_i (JCGM 100 eq. G.2b). Terms with
+/// infinite ν_i drop out; returns ∞ when nothing remains (or u_y = 0).
 double welch_satterthwaite(double u_y, std::span<const double> contributions,
                            std::span<const double> dofs);
 
