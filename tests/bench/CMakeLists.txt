@@ -1,0 +1,28 @@
+# Google Benchmark programs: they report throughput and never assert a time (STYLE.md).
+# Build them in a Release build directory for meaningful numbers.
+find_package(benchmark REQUIRED)
+
+# Sine fits (METHOD.md §4): 3-parameter (with and without the residual pass) and 4-parameter.
+add_executable(triaxcal_bench_fit bench_fit.cpp)
+target_link_libraries(triaxcal_bench_fit PRIVATE benchmark::benchmark triaxcal_engine)
+triaxcal_warnings(triaxcal_bench_fit)
+
+# Sensitivity solve (METHOD.md §5), 8 positions, cold and warm-started (Monte Carlo use).
+add_executable(triaxcal_bench_sensitivity bench_sensitivity.cpp)
+target_link_libraries(triaxcal_bench_sensitivity PRIVATE benchmark::benchmark triaxcal_engine)
+triaxcal_warnings(triaxcal_bench_sensitivity)
+
+# The calibration model of one frequency (METHOD.md §6): model evaluation, GUM, Monte Carlo
+# trials per second on one core.
+add_executable(triaxcal_bench_calibration bench_calibration.cpp)
+target_link_libraries(triaxcal_bench_calibration PRIVATE benchmark::benchmark triaxcal_engine)
+target_include_directories(triaxcal_bench_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+triaxcal_warnings(triaxcal_bench_calibration)
+
+# Uncertainty engine (METHOD.md §6): Monte Carlo trials/s, summaries, RNG, GUM H.2.
+if(NOT TARGET benchmark::benchmark)
+    find_package(benchmark REQUIRED)
+endif()
+add_executable(triaxcal_bench_uncertainty bench_uncertainty.cpp)
+target_link_libraries(triaxcal_bench_uncertainty PRIVATE benchmark::benchmark triaxcal_engine)
+triaxcal_warnings(triaxcal_bench_uncertainty)
