@@ -21,7 +21,7 @@ echo "== Release build and benchmarks (throughput only; nothing is asserted on t
 cmake --preset release
 cmake --build --preset release -j "$jobs"
 for bench in build/release/tests/bench/triaxcal_bench_*; do
-    [ -x "$bench" ] || continue
+    [ -f "$bench" ] && [ -x "$bench" ] || continue
     echo "-- $(basename "$bench")"
     "$bench" --benchmark_min_time=0.05
 done
