@@ -1,6 +1,7 @@
 // JCGM 101:2008 §6.4 distributions (parameters, moments, the sampling formulas of the
 // standard) and the xoshiro256++ generator with a ziggurat normal.
 #include <triaxcal/engine/distributions.hpp>
+#include "text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -11,14 +12,7 @@ namespace triaxcal::engine {
 
 namespace {
 
-std::string num(double v) {
-    if (std::isnan(v))
-        return "NaN"; // not "-nan", whatever the sign bit
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return detail::format_number(v, 10); }
 
 Error param_error(std::string_view dist, const std::string& what) {
     return make_error(std::string(dist) + ": " + what);

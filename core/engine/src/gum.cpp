@@ -1,5 +1,6 @@
 // The GUM uncertainty framework (JCGM 100:2008 §5, annex G) over a numerical model.
 #include <triaxcal/engine/gum.hpp>
+#include "text.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <boost/math/distributions/normal.hpp>
@@ -16,14 +17,7 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-std::string num(double v) {
-    if (std::isnan(v))
-        return "NaN"; // not "-nan", whatever the sign bit
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return detail::format_number(v, 6); }
 
 std::string quoted(std::span<const std::string> names, Eigen::Index i) {
     const auto k = static_cast<std::size_t>(i);

@@ -7,6 +7,7 @@
 // trial-major buffer (one dispatch per input and chunk) and the model is called once per trial
 // on a row of it: no allocation per trial.
 #include <triaxcal/engine/montecarlo.hpp>
+#include "text.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -24,14 +25,7 @@ namespace {
 
 constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-    if (std::isnan(v))
-        return "NaN"; // not "-nan", whatever the sign bit
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
+std::string num(double v) { return detail::format_number(v, 6); }
 
 // q = ⌊pM + ½⌋ of JCGM 101 §7.7, kept inside [1, M − 1] so that both end points exist.
 std::size_t coverage_count(std::size_t m, double p) {

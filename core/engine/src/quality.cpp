@@ -1,6 +1,7 @@
 // Quality figures of a record (METHOD.md §4): FFTW spectra, THD and SNR, clipping, amplitude
 // stability, and the gate that names why a record is rejected.
 #include <triaxcal/engine/quality.hpp>
+#include "text.hpp"
 
 #include <fftw3.h>
 
@@ -22,9 +23,7 @@ constexpr double two_pi = 2.0 * std::numbers::pi;
 constexpr double lobe_half_width = 4.0;
 
 std::string fmt(const char* format, double value) {
-    std::array<char, 64> buf{};
-    std::snprintf(buf.data(), buf.size(), format, value);
-    return buf.data();
+    return detail::format_printf(format, value);
 }
 
 /// The FFTW planner (plan creation and destruction) is not thread-safe, while fftw_execute on

@@ -1,6 +1,7 @@
 // From fitted signals to phasors (METHOD.md §4): LDV velocity → acceleration, and the MEMS
 // axis phasors in the MEMS's own clock.
 #include <triaxcal/engine/signals.hpp>
+#include "text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,9 +16,7 @@ namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
 std::string fmt(const char* format, double value) {
-    std::array<char, 64> buf{};
-    std::snprintf(buf.data(), buf.size(), format, value);
-    return buf.data();
+    return detail::format_printf(format, value);
 }
 
 /// Variance about the mean (two passes, no cancellation): which axis carries the sine.

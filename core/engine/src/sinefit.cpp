@@ -7,6 +7,7 @@
 // from table sums times phasors in O(B + N/B). The residual is a second pass (not Σy²
 // cancellation), so it stays accurate for clean signals.
 #include <triaxcal/engine/quality.hpp>
+#include "text.hpp"
 #include <triaxcal/engine/sinefit.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -35,9 +36,7 @@ namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
 std::string fmt(const char* format, double value) {
-    std::array<char, 64> buf{};
-    std::snprintf(buf.data(), buf.size(), format, value);
-    return buf.data();
+    return detail::format_printf(format, value);
 }
 
 /// e^{i2π·count·ratio}. The product is split into its rounded value and exact rounding error
