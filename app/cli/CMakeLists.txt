@@ -4,6 +4,7 @@ add_executable(triaxcal-cli
     cli.cpp
     command_fit.cpp
     command_correct.cpp
+    command_mems.cpp
 )
 target_link_libraries(triaxcal-cli PRIVATE triaxcal_rig triaxcal_engine Qt6::Core)
 target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")

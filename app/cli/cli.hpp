@@ -45,5 +45,6 @@ std::optional<double> number_option(const QCommandLineParser& parser, const QStr
 
 int run_fit(Context& context);
 int run_correct(Context& context);
+int run_mems(Context& context);
 
 } // namespace triaxcal::cli

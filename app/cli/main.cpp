@@ -20,6 +20,8 @@ constexpr CommandEntry commands[] = {
     {"fit", "sine approximation of one signal file (WAV or CSV)", triaxcal::cli::run_fit},
     {"correct", "corrected axis accelerations of a mounting for given plane phasors",
      triaxcal::cli::run_correct},
+    {"mems", "record a MEMS board over its serial protocol TXB/1 to a raw file",
+     triaxcal::cli::run_mems},
 };
 
 void print_usage(QTextStream& stream) {
