@@ -2,7 +2,6 @@
 
 #include <QFile>
 #include <QFileInfo>
-#include <QTextStream>
 
 #include <sndfile.h>
 
@@ -104,16 +103,28 @@ Result<SignalData> read_wav_file(const QString& path, const SignalReadOptions& o
 
 Result<SignalData> read_csv_file(const QString& path) {
     QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    if (!file.open(QIODevice::ReadOnly)) {
         return file_error(path, QStringLiteral("cannot open: %1").arg(file.errorString()));
     }
-    QTextStream in(&file);
+    const QByteArray bytes = file.readAll();
+    return parse_csv_signal(bytes, path);
+}
+
+Result<SignalData> parse_csv_signal(QByteArrayView bytes, const QString& path) {
+    // Lines end in "\n" or "\r\n", as QTextStream::readLine reads them.
+    QString text = QString::fromUtf8(bytes);
+    if (text.startsWith(QChar(0xFEFF))) {
+        text.remove(0, 1); // a UTF-8 byte-order mark, as spreadsheets write
+    }
+    const QStringList lines = text.split(QLatin1Char('\n'));
     QStringList header;
     std::vector<double> time;
     std::vector<std::vector<double>> channels;
     int line_number = 0;
-    while (!in.atEnd()) {
-        const QString line = in.readLine();
+    for (QString line : lines) {
+        if (line.endsWith(QLatin1Char('\r'))) {
+            line.chop(1);
+        }
         ++line_number;
         const QString trimmed = line.trimmed();
         if (trimmed.isEmpty() || trimmed.startsWith(QLatin1Char('#'))) {
@@ -191,6 +202,13 @@ Result<SignalData> read_csv_file(const QString& path) {
     }
     const double dt = (n * sum_it - sum_i * sum_t) / (n * sum_ii - sum_i * sum_i);
     const double t0 = (sum_t - dt * sum_i) / n;
+    // Times so large that the sums overflow, or steps too fine for a double, give no rate.
+    if (!std::isfinite(dt) || !(dt > 0.0) || !std::isfinite(t0) || !std::isfinite(1.0 / dt)) {
+        return file_error(path, QStringLiteral("the time column (%1 s to %2 s) gives no usable "
+                                               "sample interval; expected times in seconds")
+                                    .arg(time.front())
+                                    .arg(time.back()));
+    }
     for (std::size_t i = 0; i < time.size(); ++i) {
         const double slot = t0 + dt * static_cast<double>(i);
         if (std::abs(time[i] - slot) > 0.25 * dt) {

@@ -8,6 +8,7 @@
 
 #include <triaxcal/engine/result.hpp>
 
+#include <QByteArrayView>
 #include <QString>
 
 #include <optional>
@@ -33,6 +34,10 @@ Result<SignalData> read_signal_file(const QString& path, const SignalReadOptions
 
 Result<SignalData> read_wav_file(const QString& path, const SignalReadOptions& options = {});
 Result<SignalData> read_csv_file(const QString& path);
+
+/// The CSV reader over the file's bytes (what read_csv_file does after reading them); `source`
+/// names the file in messages. A pure function, so it can be fuzzed.
+Result<SignalData> parse_csv_signal(QByteArrayView bytes, const QString& source);
 
 /// Writes channels as a 64-bit IEEE-float WAV (volts), e.g. for exported runs and tests.
 Result<bool> write_wav_file(const QString& path, double sample_rate_hz,
