@@ -1,0 +1,48 @@
+// A bench built from a rig configuration: every instrument created by its driver from the
+// registration list (rig_config.hpp), each on its own worker thread (instrument_thread.hpp).
+// The sequencer and the GUI talk to the instruments through the hosts only.
+#pragma once
+
+#include <triaxcal/rig/instrument_thread.hpp>
+#include <triaxcal/rig/instruments.hpp>
+#include <triaxcal/rig/rig_config.hpp>
+#include <triaxcal/rig/sim/simulated_rig.hpp>
+
+#include <memory>
+
+namespace triaxcal::rig {
+
+class Rig {
+public:
+    /// Builds every instrument. An error names the instrument kind, its driver and what failed
+    /// (e.g. a serial port that does not exist), so the user knows which setting to fix.
+    static Result<std::unique_ptr<Rig>> create(const RigConfig& config,
+                                               const QString& source = QStringLiteral("rig configuration"));
+
+    InstrumentHost<Exciter>& exciter() { return *exciter_; }
+    InstrumentHost<Daq>& daq() { return *daq_; }
+    InstrumentHost<Vibrometer>& vibrometer() { return *vibrometer_; }
+    InstrumentHost<MemsBoard>& mems_board() { return *mems_board_; }
+    InstrumentHost<Fixture>& fixture() { return *fixture_; }
+
+    /// The simulated world when any backend is simulated (its ground truth, faults and settling
+    /// time), otherwise null.
+    std::shared_ptr<sim::SimulatedRig> simulation() const { return simulation_; }
+    const RigConfig& config() const { return config_; }
+
+    /// Stops every running and queued instrument job (abort).
+    void request_stop_all();
+
+private:
+    Rig() = default;
+    RigConfig config_;
+    std::shared_ptr<sim::SimulatedRig> simulation_;
+    // Destroyed in reverse order: the instruments go before the world they share.
+    std::unique_ptr<InstrumentHost<Exciter>> exciter_;
+    std::unique_ptr<InstrumentHost<Daq>> daq_;
+    std::unique_ptr<InstrumentHost<Vibrometer>> vibrometer_;
+    std::unique_ptr<InstrumentHost<MemsBoard>> mems_board_;
+    std::unique_ptr<InstrumentHost<Fixture>> fixture_;
+};
+
+} // namespace triaxcal::rig
