@@ -16,6 +16,7 @@ endif()
 option(TRIAXCAL_WERROR "Treat compiler warnings as errors" ON)
 option(TRIAXCAL_BUILD_TESTS "Build the test suite" ON)
 option(TRIAXCAL_BUILD_BENCH "Build the Google Benchmark programs in tests/bench" ON)
+option(TRIAXCAL_FUZZ "Build the libFuzzer targets of tests/fuzz (Clang only; see the fuzz preset)" OFF)
 set(SANITIZE "" CACHE STRING "Semicolon-separated sanitizers for every target, e.g. address;undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -26,20 +27,37 @@ if(SANITIZE)
     add_compile_options(-fsanitize=${_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=${_sanitizers})
 endif()
+# Fuzzing: every library is instrumented for libFuzzer's coverage feedback; only the fuzz
+# targets link libFuzzer itself (-fsanitize=fuzzer, in tests/fuzz). The sanitizers come from
+# SANITIZE as for any other build.
+if(TRIAXCAL_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+        message(FATAL_ERROR "TRIAXCAL_FUZZ needs Clang (libFuzzer); use the fuzz preset")
+    endif()
+    # The instrumentation keeps the engine's `#pragma omp simd` loops from vectorising, which
+    # Clang reports as -Wpass-failed; that says nothing about the code, only about this build.
+    add_compile_options(-fsanitize=fuzzer-no-link -Wno-pass-failed)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core SerialPort Sql)
 
 add_subdirectory(core/engine)
 add_subdirectory(core/rig)
+add_subdirectory(core/store)
+add_subdirectory(core/session)
 add_subdirectory(app)
 
 if(TRIAXCAL_BUILD_TESTS)
     enable_testing()
     find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
     add_subdirectory(tests)
+endif()
+if(TRIAXCAL_FUZZ)
+    enable_testing()
+    add_subdirectory(tests/fuzz)
 endif()

@@ -20,6 +20,8 @@ endfunction()
 
 add_subdirectory(engine)
 add_subdirectory(rig)
+add_subdirectory(store)
+add_subdirectory(session)
 add_subdirectory(cli)
 if(TRIAXCAL_BUILD_BENCH)
     add_subdirectory(bench)

@@ -11,6 +11,7 @@ add_library(triaxcal_engine STATIC
     src/gum.cpp
     src/montecarlo.cpp
     src/calibration.cpp
+    src/measurement.cpp
 )
 add_library(triaxcal::engine ALIAS triaxcal_engine)
 target_include_directories(triaxcal_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -19,3 +19,6 @@ triaxcal_add_test(NAME test_distributions SOURCES test_distributions.cpp
     LIBS triaxcal_engine Boost::headers LABELS unit)
 triaxcal_add_test(NAME test_gum SOURCES test_gum.cpp LIBS triaxcal_engine LABELS unit)
 triaxcal_add_test(NAME test_montecarlo SOURCES test_montecarlo.cpp LIBS triaxcal_engine LABELS unit)
+
+# records → model inputs with quality gates (METHOD.md §4, §7)
+triaxcal_add_test(NAME test_measurement SOURCES test_measurement.cpp LIBS triaxcal_engine LABELS unit)
