@@ -1,6 +1,7 @@
 // The calibration model of one frequency (METHOD.md §6): one model evaluation, the GUM
 // framework, and Monte Carlo trials per second on one core (the target: ≥ 10⁶ trials/s with
-// 8 positions on 4 planes, ~126 random inputs). Throughput only, no assertions on time.
+// 8 positions on 4 planes: 126 inputs, 102 drawn by the Monte Carlo). Throughput only, no
+// assertions on time.
 #include "calib_synthetic.hpp"
 
 #include <triaxcal/engine/calibration.hpp>
@@ -74,7 +75,36 @@ void BM_calibration_model_gum_tolerance(benchmark::State& state) {
     evaluate_model(state, false);
 }
 
-// Drawing the inputs alone, as the Monte Carlo does it (block-wise per input).
+// The same evaluations through mc_block_function(), over blocks of pre-drawn trials of the size
+// run_monte_carlo hands it (321 with 102 inputs). items/s = model evaluations per second. Arg:
+// 1 with AVX2 where the CPU has it (the default), 0 with the baseline x86-64 code.
+void BM_calibration_model_block(benchmark::State& state) {
+    CalibrationModelOptions mo;
+    mo.wide_vectors = state.range(0) != 0;
+    Result<CalibrationModel> model = CalibrationModel::create(bench_point(), mo);
+    if (!model) {
+        state.SkipWithError(model.error().message.c_str());
+        return;
+    }
+    const std::vector<McInput> inputs = model->mc_inputs();
+    const std::size_t n = inputs.size();
+    const std::size_t count = 32'768 / n;
+    std::vector<double> x(n * count), y(9 * count);
+    Rng rng(5);
+    for (std::size_t i = 0; i < n; ++i) {
+        sample_strided(inputs[i].distribution, rng, std::span<double>(x.data() + i * count, count),
+                       1);
+    }
+    const BlockModelFunction f = model->mc_block_function();
+    for (auto _ : state) {
+        f(count, x, y);
+        benchmark::DoNotOptimize(y.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(count));
+}
+
+// Drawing the inputs alone, as the Monte Carlo does it for a block model: input by input, each
+// into its own row of `block` trials.
 void BM_calibration_draw_inputs(benchmark::State& state) {
     Result<CalibrationModel> model = CalibrationModel::create(bench_point());
     const std::vector<McInput> inputs = model->mc_inputs();
@@ -85,23 +115,27 @@ void BM_calibration_draw_inputs(benchmark::State& state) {
     for (auto _ : state) {
         for (std::size_t i = 0; i < n; ++i) {
             sample_strided(inputs[i].distribution, rng,
-                           std::span<double>(x.data() + i, (block - 1) * n + 1), n);
+                           std::span<double>(x.data() + i * block, block), 1);
         }
         benchmark::DoNotOptimize(x.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(block));
 }
 
-// The whole Monte Carlo of one frequency: drawing, the model, storing 9 outputs per trial and the
-// coverage intervals. items/s = trials per second (single thread).
-void BM_calibration_monte_carlo(benchmark::State& state) {
-    Result<CalibrationModel> model = CalibrationModel::create(bench_point());
+// The whole Monte Carlo of one frequency as evaluate_calibration runs it (the model over blocks
+// of trials): drawing, the model, storing 9 outputs per trial, their moments and the coverage
+// intervals. items/s = trials per second (single thread).
+template <class Function>
+void monte_carlo(benchmark::State& state, const Function& make, bool wide = true) {
+    CalibrationModelOptions mo;
+    mo.wide_vectors = wide;
+    Result<CalibrationModel> model = CalibrationModel::create(bench_point(), mo);
     const std::vector<McInput> inputs = model->mc_inputs();
     McOptions options;
     options.trials = static_cast<std::size_t>(state.range(0));
     options.coverage_probability = 0.9545;
     options.threads = 1;
-    const ModelFunction f = model->mc_function();
+    const auto f = make(*model);
     for (auto _ : state) {
         Result<McResult> r = run_monte_carlo(inputs, Eigen::MatrixXd(), names(), f, options);
         if (!r) {
@@ -112,6 +146,21 @@ void BM_calibration_monte_carlo(benchmark::State& state) {
         ++options.seed;
     }
     state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_calibration_monte_carlo(benchmark::State& state) {
+    monte_carlo(state, [](const CalibrationModel& m) { return m.mc_block_function(); });
+}
+
+// The same with the baseline x86-64 code only (what a CPU without AVX2 runs).
+void BM_calibration_monte_carlo_no_avx2(benchmark::State& state) {
+    monte_carlo(
+        state, [](const CalibrationModel& m) { return m.mc_block_function(); }, false);
+}
+
+// The same with the model called once per trial (mc_function()).
+void BM_calibration_monte_carlo_per_trial(benchmark::State& state) {
+    monte_carlo(state, [](const CalibrationModel& m) { return m.mc_function(); });
 }
 
 // The same Monte Carlo with a trivial model (nine sums of inputs): the floor set by drawing the
@@ -165,9 +214,12 @@ void BM_evaluate_calibration(benchmark::State& state) {
 
 BENCHMARK(BM_calibration_model_mc_tolerance);
 BENCHMARK(BM_calibration_model_gum_tolerance);
-// 10⁴ trials: the block of run_monte_carlo (a 10 MB buffer with 126 inputs); 256: one in cache.
-BENCHMARK(BM_calibration_draw_inputs)->Arg(10'000)->Arg(256);
+BENCHMARK(BM_calibration_model_block)->ArgName("avx2")->Arg(0)->Arg(1);
+// 10⁴ trials: an 8 MB buffer, out of cache; 321: run_monte_carlo's chunk of ~256 KiB, in cache.
+BENCHMARK(BM_calibration_draw_inputs)->Arg(10'000)->Arg(321);
 BENCHMARK(BM_calibration_monte_carlo)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_calibration_monte_carlo_no_avx2)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_calibration_monte_carlo_per_trial)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_calibration_monte_carlo_runner_floor)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_calibration_gum)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_evaluate_calibration)->Unit(benchmark::kMillisecond);

@@ -12,7 +12,9 @@
 #include <QTest>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <map>
 #include <numbers>
@@ -52,6 +54,10 @@ private slots:
     void gum_validated_by_monte_carlo_with_normal_inputs();
     void gum_conservative_with_method_defaults();
     void monte_carlo_layout_matches_gum_layout();
+    void block_evaluation_matches_per_trial_data();
+    void block_evaluation_matches_per_trial();
+    void monte_carlo_over_blocks_matches_per_trial();
+    void monte_carlo_layout_forgets_earlier_calls();
     void errors_name_the_problem_data();
     void errors_name_the_problem();
 };
@@ -539,6 +545,167 @@ void TestCalibration::monte_carlo_layout_matches_gum_layout() {
     std::vector<double> x_mc(mc.size(), 0.0);
     model->function()(x_mc, y_gum);
     QVERIFY(std::isnan(y_gum[0]));
+}
+
+void TestCalibration::block_evaluation_matches_per_trial_data() {
+    QTest::addColumn<bool>("mc_layout");
+    QTest::addColumn<int>("correction");
+    QTest::addColumn<bool>("permuted_axes");
+    QTest::newRow("GUM layout") << false << 0 << false;
+    QTest::newRow("Monte Carlo layout") << true << 0 << false;
+    QTest::newRow("permuted sensor axes") << false << 0 << true;
+    QTest::newRow("imeko2020 equations") << false << 1 << false;
+}
+
+// The block evaluation (8 trials side by side, each lane frozen once its solve has settled)
+// gives every trial the S of the per-trial evaluation to rounding. The trials of a block mix
+// nominal inputs with deviations of 1, 3 and 40 u, so that the lanes of a group take different
+// numbers of solve iterations and different sine series (40 u reaches the std::sin fallback);
+// 53 trials end in a partial group.
+void TestCalibration::block_evaluation_matches_per_trial() {
+    QFETCH(bool, mc_layout);
+    QFETCH(int, correction);
+    QFETCH(bool, permuted_axes);
+    SyntheticTruth truth = standard_truth();
+    if (permuted_axes) { // boards mounted turned and upside down on some positions
+        truth.positions[1].axes << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+        truth.positions[4].axes << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+    }
+    CalibrationPoint point = make_point(truth, BudgetDefaults{}, SyntheticNoise{}, 1, false);
+    point.model = correction == 0 ? CorrectionModel::rotation : CorrectionModel::imeko2020;
+    Result<CalibrationModel> model = CalibrationModel::create(point);
+    QVERIFY2(model.ok(), model ? "" : model.error().message.c_str());
+    std::vector<double> mean, u;
+    if (mc_layout) {
+        for (const McInput& in : model->mc_inputs()) {
+            mean.push_back(in.distribution.mean());
+            u.push_back(in.distribution.standard_uncertainty());
+        }
+    } else {
+        for (const ModelInput& in : model->inputs()) {
+            mean.push_back(in.value);
+            u.push_back(in.u);
+        }
+    }
+    const std::size_t n = mean.size(), count = 53;
+    const double scales[] = {0.0, 1.0, 3.0, 40.0};
+    std::mt19937_64 gen(17);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    std::vector<double> x(n * count);
+    for (std::size_t t = 0; t < count; ++t) {
+        const double scale = scales[(t * 7 + t / 4) % 4];
+        for (std::size_t i = 0; i < n; ++i) {
+            x[i * count + t] = mean[i] + scale * u[i] * gauss(gen);
+        }
+    }
+    const BlockModelFunction block =
+        mc_layout ? model->mc_block_function() : model->block_function();
+    const ModelFunction single = mc_layout ? model->mc_function() : model->function();
+    std::vector<double> y(9 * count, 0.0);
+    block(count, x, y);
+    std::vector<double> xt(n), yt(9);
+    std::vector<int> iterations;
+    for (std::size_t t = 0; t < count; ++t) {
+        for (std::size_t i = 0; i < n; ++i) {
+            xt[i] = x[i * count + t];
+        }
+        single(xt, yt);
+        iterations.push_back(model->last_iterations());
+        Eigen::Matrix3d from_block;
+        for (std::size_t e = 0; e < 9; ++e) {
+            from_block(static_cast<Eigen::Index>(e / 3), static_cast<Eigen::Index>(e % 3)) =
+                y[e * count + t];
+        }
+        const Eigen::Matrix3d expected = to_matrix(yt);
+        TC_COMPARE_MATRIX(from_block, expected, 1e-12 * expected.cwiseAbs().maxCoeff());
+    }
+    // The lanes of some group did settle after different numbers of iterations.
+    bool mixed = false;
+    for (std::size_t g = 0; g + 8 <= count; g += 8) {
+        const auto [lo, hi] = std::minmax_element(iterations.begin() + static_cast<long>(g),
+                                                  iterations.begin() + static_cast<long>(g + 8));
+        mixed = mixed || *lo != *hi;
+    }
+    QVERIFY(mixed);
+    // The AVX2 kernel (taken where the CPU has it) and the baseline one give the same bits.
+    CalibrationModelOptions baseline;
+    baseline.wide_vectors = false;
+    Result<CalibrationModel> narrow = CalibrationModel::create(point, baseline);
+    QVERIFY(narrow.ok());
+    std::vector<double> y_narrow(9 * count, 0.0);
+    (mc_layout ? narrow->mc_block_function() : narrow->block_function())(count, x, y_narrow);
+    for (std::size_t k = 0; k < y.size(); ++k) {
+        QCOMPARE(std::bit_cast<std::uint64_t>(y_narrow[k]), std::bit_cast<std::uint64_t>(y[k]));
+    }
+    // Inputs of the other layout give NaN, which the Monte Carlo reports as an error.
+    const BlockModelFunction other =
+        mc_layout ? model->block_function() : model->mc_block_function();
+    other(count, x, y);
+    QVERIFY(std::isnan(y[0]) && std::isnan(y.back()));
+}
+
+// Monte Carlo over blocks (what evaluate_calibration runs) against Monte Carlo trial by trial:
+// the same draws, so the same results up to the rounding of the block evaluation; and the block
+// function shares no scratch, so two threads give the single-threaded results bit for bit.
+void TestCalibration::monte_carlo_over_blocks_matches_per_trial() {
+    Result<CalibrationModel> model = CalibrationModel::create(nominal_point());
+    QVERIFY(model.ok());
+    const std::vector<McInput> inputs = model->mc_inputs();
+    const std::vector<std::string> names(CalibrationModel::output_names().begin(),
+                                         CalibrationModel::output_names().end());
+    McOptions mo;
+    mo.trials = 25'000;
+    mo.seed = 3;
+    mo.coverage_probability = 0.9545;
+    Result<McResult> trial = run_monte_carlo(inputs, {}, names, model->mc_function(), mo);
+    Result<McResult> blocks = run_monte_carlo(inputs, {}, names, model->mc_block_function(), mo);
+    mo.threads = 2;
+    Result<McResult> threaded = run_monte_carlo(inputs, {}, names, model->mc_block_function(), mo);
+    QVERIFY(trial.ok() && blocks.ok() && threaded.ok());
+    for (std::size_t j = 0; j < 9; ++j) {
+        const McOutput& a = trial->outputs[j];
+        const McOutput& b = blocks->outputs[j];
+        const McOutput& c = threaded->outputs[j];
+        const double tol = 1e-12 * 1700.0; // |S| ≤ 1700 LSB/(m/s²)
+        TC_COMPARE_ABS(b.mean, a.mean, tol);
+        TC_COMPARE_ABS(b.u, a.u, tol);
+        TC_COMPARE_ABS(b.interval_symmetric_low, a.interval_symmetric_low, tol);
+        TC_COMPARE_ABS(b.interval_symmetric_high, a.interval_symmetric_high, tol);
+        TC_COMPARE_ABS(b.interval_shortest_low, a.interval_shortest_low, tol);
+        TC_COMPARE_ABS(b.interval_shortest_high, a.interval_shortest_high, tol);
+        QCOMPARE(c.mean, b.mean);
+        QCOMPARE(c.u, b.u);
+        QCOMPARE(c.interval_symmetric_low, b.interval_symmetric_low);
+        QCOMPARE(c.interval_shortest_high, b.interval_shortest_high);
+    }
+    TC_COMPARE_MATRIX(blocks->correlation, trial->correlation, 1e-9);
+}
+
+// evaluate_calibration runs the GUM framework (function()) before the Monte Carlo on the same
+// model: the GUM layout's quantisation inputs, which the Monte Carlo layout folds into the fits,
+// must not linger from those calls into mc_function()'s results (they did, by ~10⁻¹⁰ of S).
+void TestCalibration::monte_carlo_layout_forgets_earlier_calls() {
+    Result<CalibrationModel> used = CalibrationModel::create(nominal_point());
+    Result<CalibrationModel> fresh = CalibrationModel::create(nominal_point());
+    QVERIFY(used.ok() && fresh.ok());
+    std::vector<double> x_gum = used->nominal_values();
+    const auto& in = used->inputs();
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        if (in[i].name.find("_quant_") != std::string::npos) {
+            x_gum[i] += 1.0; // 1 LSB, 500 u
+        }
+    }
+    std::vector<double> y(9), y_used(9), y_fresh(9);
+    used->function()(x_gum, y);
+    std::vector<double> x_mc;
+    for (const McInput& m : used->mc_inputs()) {
+        x_mc.push_back(m.distribution.mean() + 0.5 * m.distribution.standard_uncertainty());
+    }
+    used->mc_function()(x_mc, y_used);
+    fresh->mc_function()(x_mc, y_fresh);
+    for (std::size_t e = 0; e < 9; ++e) {
+        QCOMPARE(std::bit_cast<std::uint64_t>(y_used[e]), std::bit_cast<std::uint64_t>(y_fresh[e]));
+    }
 }
 
 void TestCalibration::errors_name_the_problem_data() {

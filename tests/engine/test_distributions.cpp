@@ -191,6 +191,28 @@ private slots:
         }
     }
 
+    void bulk_draws_match_single_draws_in_the_rare_paths() {
+        // 10⁶ normal draws pass through the ziggurat's wedges (~1 %) and its tail beyond
+        // r = 3.654 (~2.6·10⁻⁴): the bulk loop, which keeps the generator's state in registers
+        // and takes those paths out of line, gives the values of one draw at a time and leaves
+        // the generator in the same state. The same for rectangular draws.
+        for (const Distribution& d :
+             {*Distribution::normal(-1, 3), *Distribution::rectangular(-2, 5)}) {
+            Rng a(99), b(99);
+            std::vector<double> bulk(1'000'000);
+            sample_strided(d, a, bulk, 1);
+            std::size_t mismatches = 0, tail = 0;
+            for (const double v : bulk) {
+                mismatches += v != sample(d, b);
+                tail += std::abs((v + 1.0) / 3.0) > 3.6541528853610088;
+            }
+            QCOMPARE(mismatches, std::size_t{0});
+            QCOMPARE(a.state(), b.state());
+            if (d.kind == DistributionKind::normal)
+                QVERIFY2(tail > 150, qPrintable(QString::number(tail))); // expected ≈ 260
+        }
+    }
+
     // --- every distribution -------------------------------------------------------------------
 
     void moments_and_support_data() {

@@ -420,6 +420,10 @@ private slots:
         QTest::newRow("large M, p = 0.99") << std::size_t{300'000} << 0.99 << 0;
         QTest::newRow("large M, many ties") << std::size_t{300'000} << 0.95 << 7;
         QTest::newRow("p = 0.5: full sort") << std::size_t{5'000} << 0.5 << 0;
+        // Normal values of both signs with exact zeros of both signs: the radix sort's order of
+        // bit patterns must be the numeric one.
+        QTest::newRow("both signs, ±0, thresholds") << std::size_t{300'000} << 0.95 << -1;
+        QTest::newRow("both signs, ±0, exact") << std::size_t{60'000} << 0.9545 << -1;
     }
 
     void order_tails_matches_full_sort() {
@@ -428,9 +432,14 @@ private slots:
         QFETCH(int, levels);
         std::mt19937_64 gen(5);
         std::lognormal_distribution<double> dist(0.0, 0.7);
+        std::normal_distribution<double> gauss(0.0, 1.0);
         std::vector<double> v(m);
-        for (double& x : v)
-            x = levels ? std::floor(levels * std::min(dist(gen) / 4.0, 0.999)) : dist(gen);
+        for (std::size_t i = 0; i < m; ++i) {
+            if (levels < 0)
+                v[i] = i % 97 == 0 ? (i % 2 ? -0.0 : 0.0) : gauss(gen);
+            else
+                v[i] = levels ? std::floor(levels * std::min(dist(gen) / 4.0, 0.999)) : dist(gen);
+        }
         std::vector<double> sorted = v;
         std::sort(sorted.begin(), sorted.end());
         order_tails(v, p);
@@ -656,6 +665,159 @@ private slots:
                                    sum_model, opt);
         QVERIFY(res.ok());
         QCOMPARE(res->trials, std::size_t{25'000});
+    }
+
+    void block_model_gives_the_per_trial_results() {
+        // The same model written per trial and over blocks: the same draws for every trial (also
+        // for correlated inputs and the rejection samplers), so the same results bit for bit, in
+        // fixed, adaptive and threaded runs; every trial is handed to the block model once.
+        const std::vector<McInput> in = {
+            normal_input("a", 1, 0.1),           {"c", *Distribution::rectangular(0, 1)},
+            normal_input("b", 2, 0.3),           {"d", *Distribution::student_t(0, 1, 3)},
+            {"g", *Distribution::gamma(0.7, 2)}, {"k", Distribution::constant(4)}};
+        Eigen::MatrixXd r = Eigen::MatrixXd::Identity(6, 6);
+        r(0, 2) = r(2, 0) = 0.4;
+        const auto formula = [](const double* x, std::size_t s, double* y, std::size_t ys) {
+            y[0] = x[0] * x[2 * s] + x[s] * x[5 * s];
+            y[ys] = std::exp(0.1 * x[3 * s]) - x[4 * s];
+        };
+        const ModelFunction f = [&](std::span<const double> x, std::span<double> y) {
+            formula(x.data(), 1, y.data(), 1);
+        };
+        std::vector<std::size_t> calls;
+        const BlockModelFunction g = [&](std::size_t trials, std::span<const double> x,
+                                         std::span<double> y) {
+            calls.push_back(trials);
+            for (std::size_t t = 0; t < trials; ++t)
+                formula(x.data() + t, trials, y.data() + t, trials);
+        };
+        const auto same = [](const McResult& a, const McResult& b) {
+            QCOMPARE(a.trials, b.trials);
+            for (std::size_t j = 0; j < a.outputs.size(); ++j) {
+                QCOMPARE(a.outputs[j].mean, b.outputs[j].mean);
+                QCOMPARE(a.outputs[j].u, b.outputs[j].u);
+                QCOMPARE(a.outputs[j].interval_symmetric_low, b.outputs[j].interval_symmetric_low);
+                QCOMPARE(a.outputs[j].interval_symmetric_high,
+                         b.outputs[j].interval_symmetric_high);
+                QCOMPARE(a.outputs[j].interval_shortest_low, b.outputs[j].interval_shortest_low);
+                QCOMPARE(a.outputs[j].interval_shortest_high, b.outputs[j].interval_shortest_high);
+            }
+            QCOMPARE(a.correlation(0, 1), b.correlation(0, 1));
+        };
+        McOptions opt;
+        opt.trials = 45'001;
+        opt.seed = 7;
+        auto per_trial = run_monte_carlo(in, r, names({"p", "q"}), f, opt);
+        auto blocks = run_monte_carlo(in, r, names({"p", "q"}), g, opt);
+        QVERIFY(per_trial.ok() && blocks.ok());
+        same(*per_trial, *blocks);
+        std::size_t sum = 0;
+        for (const std::size_t c : calls) {
+            QVERIFY(c >= 1 && c <= 32'768 / in.size());
+            sum += c;
+        }
+        QCOMPARE(sum, opt.trials);
+        opt.threads = 2;
+        auto threaded = run_monte_carlo(in, r, names({"p", "q"}), f, opt);
+        QVERIFY(threaded.ok());
+        same(*per_trial, *threaded);
+        opt.threads = 1;
+        opt.adaptive = true;
+        opt.significant_digits = 1;
+        opt.min_trials = 40'000;
+        per_trial = run_monte_carlo(in, r, names({"p", "q"}), f, opt);
+        blocks = run_monte_carlo(in, r, names({"p", "q"}), g, opt);
+        QVERIFY(per_trial.ok() && blocks.ok());
+        QVERIFY(per_trial->trials >= 40'000);
+        same(*per_trial, *blocks);
+    }
+
+    void moments_are_those_of_all_values() {
+        // Mean, u and correlations come from moments merged chunk by chunk and block by block:
+        // against two passes over all the (kept) values, exact relations between outputs, and
+        // an offset of 10⁸ that a one-pass sum of squares would not survive.
+        const std::vector<McInput> in = {normal_input("x", 0, 1),
+                                         {"w", *Distribution::rectangular(-1, 1)}};
+        const ModelFunction f = [](std::span<const double> x, std::span<double> y) {
+            y[0] = x[0] + x[1];
+            y[1] = 2.0 * (x[0] + x[1]) + 3.0;
+            y[2] = -(x[0] + x[1]);
+            y[3] = 1e8 + x[0] + x[1];
+            y[4] = x[0] * x[1];
+        };
+        McOptions opt;
+        opt.trials = 123'457;
+        opt.keep_values = true;
+        auto mc = run_monte_carlo(in, {}, names({"s", "t", "n", "o", "p"}), f, opt);
+        QVERIFY(mc.ok());
+        for (const McOutput& out : mc->outputs) {
+            double sum = 0.0;
+            for (const double v : out.values)
+                sum += v;
+            const double mean = sum / static_cast<double>(out.values.size());
+            double ss = 0.0;
+            for (const double v : out.values)
+                ss += (v - mean) * (v - mean);
+            const double u = std::sqrt(ss / static_cast<double>(out.values.size() - 1));
+            TC_COMPARE_ABS(out.mean, mean, 1e-12 * std::max(1.0, std::abs(mean)));
+            TC_COMPARE_REL(out.u, u, 1e-10);
+        }
+        const std::vector<McOutput>& o = mc->outputs;
+        TC_COMPARE_REL(o[1].u, 2.0 * o[0].u, 1e-12);
+        TC_COMPARE_REL(o[2].u, o[0].u, 1e-12);
+        TC_COMPARE_REL(o[3].u, o[0].u, 1e-7); // 10⁸ + s is stored to ~1.5·10⁻⁸
+        TC_COMPARE_ABS(mc->correlation(0, 1), 1.0, 1e-12);
+        TC_COMPARE_ABS(mc->correlation(0, 2), -1.0, 1e-12);
+        TC_COMPARE_ABS(mc->correlation(1, 2), -1.0, 1e-12);
+        TC_COMPARE_ABS(mc->correlation(0, 3), 1.0, 1e-7);
+        // x·w is uncorrelated with x + w (odd moments vanish): within 5 standard errors.
+        TC_COMPARE_ABS(mc->correlation(0, 4), 0.0, 5.0 / std::sqrt(123'457.0));
+    }
+
+    void block_model_errors_name_the_trial_data() {
+        QTest::addColumn<int>("which");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("NaN") << 0 << "model output 'y' is NaN in trial ";
+        QTest::newRow("forgotten output") << 1 << "model output 'z' is NaN in trial 1 at ";
+        QTest::newRow("throws") << 2 << "the model threw in block ";
+    }
+
+    void block_model_errors_name_the_trial() {
+        // As with a per-trial model: the first failing trial with its inputs, the same text.
+        QFETCH(int, which);
+        QFETCH(QString, message);
+        const std::vector<McInput> in = {normal_input("a", 0, 1),
+                                         {"c", *Distribution::rectangular(0, 1)}};
+        const ModelFunction f = [which](std::span<const double> x, std::span<double> y) {
+            y[0] = std::log(x[0]);
+            if (which != 1)
+                y[1] = x[1];
+        };
+        const BlockModelFunction g = [which](std::size_t trials, std::span<const double> x,
+                                             std::span<double> y) {
+            for (std::size_t t = 0; t < trials; ++t) {
+                if (which == 2 && x[trials + t] > 0.99995)
+                    throw std::out_of_range("out of range");
+                y[t] = which == 2 ? x[t] : std::log(x[t]);
+                if (which != 1)
+                    y[trials + t] = x[trials + t];
+            }
+        };
+        McOptions opt;
+        opt.trials = 50'000;
+        auto res = run_monte_carlo(in, {}, names({"y", "z"}), g, opt);
+        QVERIFY(!res.ok());
+        QVERIFY2(QString::fromStdString(res.error().message).startsWith(message),
+                 res.error().message.c_str());
+        if (which == 2)
+            QVERIFY2(QString::fromStdString(res.error().message).endsWith(": out of range"),
+                     res.error().message.c_str());
+        if (which != 2) {
+            auto per_trial = run_monte_carlo(in, {}, names({"y", "z"}), f, opt);
+            QVERIFY(!per_trial.ok());
+            QCOMPARE(QString::fromStdString(res.error().message),
+                     QString::fromStdString(per_trial.error().message));
+        }
     }
 
     void validation_needs_the_same_coverage_probability() {

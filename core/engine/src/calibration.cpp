@@ -1,7 +1,9 @@
 // The calibration of one frequency as a measurement model (METHOD.md §6), see calibration.hpp:
 // validation of a point, the named inputs with their uncertainties and distributions, the
 // nominal solve, and the GUM / Monte Carlo evaluation. The per-trial evaluation itself is in
-// calibration_impl.hpp.
+// calibration_impl.hpp, the one over blocks of trials (what the Monte Carlo runs) in
+// calibration_block.hpp.
+#include "calibration_block.hpp"
 #include "calibration_impl.hpp"
 
 #include <triaxcal/engine/calibration.hpp>
@@ -119,6 +121,22 @@ ModelFunction CalibrationModel::mc_function() const {
     const double tol = impl->mc_tolerance;
     return [impl, tol](std::span<const double> x, std::span<double> y) {
         impl->run(x, y, tol, impl->mc_active);
+    };
+}
+
+BlockModelFunction CalibrationModel::block_function() const {
+    const Impl* impl = impl_.get();
+    const double tol = impl->tolerance;
+    return [impl, tol](std::size_t trials, std::span<const double> x, std::span<double> y) {
+        impl->block_kernel(*impl, trials, x, y, tol, impl->active);
+    };
+}
+
+BlockModelFunction CalibrationModel::mc_block_function() const {
+    const Impl* impl = impl_.get();
+    const double tol = impl->mc_tolerance;
+    return [impl, tol](std::size_t trials, std::span<const double> x, std::span<double> y) {
+        impl->block_kernel(*impl, trials, x, y, tol, impl->mc_active);
     };
 }
 
@@ -256,6 +274,7 @@ Result<CalibrationModel> CalibrationModel::create(const CalibrationPoint& point,
     m.tolerance = options.tolerance;
     m.mc_tolerance = options.mc_tolerance;
     m.max_iterations = std::max(1, options.max_iterations);
+    m.block_kernel = detail::block_kernel_for_cpu(options.wide_vectors);
     m.s_ref_cert = b.reference_sensitivity;
 
     m.all.push_back(normal_input(
@@ -382,6 +401,14 @@ Result<CalibrationModel> CalibrationModel::create(const CalibrationPoint& point,
     for (std::size_t i = 0; i < m.all.size(); ++i) {
         m.full[i] = m.all[i].value;
     }
+    constexpr std::size_t lanes = Impl::lanes;
+    for (std::size_t i = 0; i < m.all.size(); ++i) {
+        m.lane_nominal.insert(m.lane_nominal.end(), lanes, m.all[i].value);
+    }
+    for (std::size_t a = 0; a < m.angles.input.size(); ++a) {
+        m.lane_s0.insert(m.lane_s0.end(), lanes, m.angles.s0[a]);
+        m.lane_c0.insert(m.lane_c0.end(), lanes, m.angles.c0[a]);
+    }
     const std::size_t n = m.positions.size();
     m.plane_b.resize(m.planes.size());
     m.re_a.resize(n);
@@ -455,10 +482,10 @@ Result<CalibrationResult> evaluate_calibration(const CalibrationPoint& point,
         mo.seed = options.seed;
         mo.coverage_probability = options.coverage_probability;
         mo.cancel = options.cancel;
-        mo.threads = 1; // the model's scratch is shared (calibration.hpp)
+        mo.threads = 1; // one core (the block function itself would allow more)
         const std::vector<McInput> mc_inputs = model.mc_inputs();
         Result<McResult> mc =
-            run_monte_carlo(mc_inputs, Eigen::MatrixXd(), names, model.mc_function(), mo);
+            run_monte_carlo(mc_inputs, Eigen::MatrixXd(), names, model.mc_block_function(), mo);
         if (!mc) {
             return make_error(at + "Monte Carlo: " + mc.error().message);
         }

@@ -3,7 +3,9 @@
 // once per Monte Carlo trial (10⁵-10⁶ times per frequency): inputs sit at fixed offsets
 // (2 shared, 7 per plane, 13 per position), nominal sines and cosines are precomputed and
 // turned by the small deviations with short series in vectorisable loops, the solve starts from
-// the nominal phases and works in scratch owned by the model; nothing is allocated.
+// the nominal phases and works in scratch owned by the model; nothing is allocated. The Monte
+// Carlo runs the same arithmetic over blocks of trials (calibration_block.hpp) on the
+// immutable part, CalibrationPlan.
 #pragma once
 
 #include <triaxcal/engine/calibration.hpp>
@@ -14,21 +16,23 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
 namespace triaxcal::engine {
 
-struct CalibrationModel::Impl {
+namespace detail {
+
+// What both evaluations read: the layout of the input vector, the angles with their nominal
+// sines and cosines and the series that turn them, the planes and positions. Immutable once the
+// model is built. A plain struct (the model's Impl derives from it) so that the block kernels of
+// calibration_block.hpp, compiled once per instruction set, can take it.
+struct CalibrationPlan {
     // Offsets in the full input vector: S_ref, daq_gain; per plane alpha, X_amp, X_phase, Y_amp,
     // Y_phase, Z_amp, Z_phase; per position these, then 3 × (fit, phase, quant).
     static constexpr std::size_t pos_omega = 0, pos_aref = 1, pos_thd = 2, pos_mount = 3,
                                  pos_axis = 4;
-
-    static inline const std::array<std::string, 9> element_names = {
-        "Sxx", "Sxy", "Sxz", "Syx", "Syy", "Syz", "Szx", "Szy", "Szz"};
-    static constexpr const char* axis_letter[3] = {"x", "y", "z"};
-    static constexpr const char* component_letter[3] = {"X", "Y", "Z"};
 
     // Beyond this the series below are no longer exact to double precision.
     static constexpr double taylor_limit = 0.2;
@@ -39,8 +43,9 @@ struct CalibrationModel::Impl {
     // sin and cos of θ0 + δ = s0·cos δ + c0·sin δ, c0·cos δ − s0·sin δ, with sin δ and cos δ from
     // their series cut where the first omitted term is below 10⁻¹⁷: δ¹³/13! and δ¹⁴/14! up to
     // |δ| = 0.2 (full), δ⁹/9! and δ¹⁰/10! up to 0.05 (medium), δ⁵/5! and δ⁶/6! up to 10⁻³ (short).
-    static void rotate_full(const double* d, const double* s0, const double* c0, double* s,
-                            double* c, std::size_t n) {
+    [[gnu::always_inline]] static void rotate_full(const double* d, const double* s0,
+                                                   const double* c0, double* s, double* c,
+                                                   std::size_t n) {
 #pragma omp simd
         for (std::size_t j = 0; j < n; ++j) {
             const double x = d[j], x2 = x * x;
@@ -59,8 +64,9 @@ struct CalibrationModel::Impl {
         }
     }
 
-    static void rotate_medium(const double* d, const double* s0, const double* c0, double* s,
-                              double* c, std::size_t n) {
+    [[gnu::always_inline]] static void rotate_medium(const double* d, const double* s0,
+                                                     const double* c0, double* s, double* c,
+                                                     std::size_t n) {
 #pragma omp simd
         for (std::size_t j = 0; j < n; ++j) {
             const double x = d[j], x2 = x * x;
@@ -72,8 +78,9 @@ struct CalibrationModel::Impl {
         }
     }
 
-    static void rotate_short(const double* d, const double* s0, const double* c0, double* s,
-                             double* c, std::size_t n) {
+    [[gnu::always_inline]] static void rotate_short(const double* d, const double* s0,
+                                                    const double* c0, double* s, double* c,
+                                                    std::size_t n) {
 #pragma omp simd
         for (std::size_t j = 0; j < n; ++j) {
             const double x = d[j], x2 = x * x;
@@ -84,7 +91,7 @@ struct CalibrationModel::Impl {
         }
     }
 
-    static double largest_abs(const double* d, std::size_t n) {
+    [[gnu::always_inline]] static double largest_abs(const double* d, std::size_t n) {
         double m = 0.0;
 #pragma omp simd reduction(max : m)
         for (std::size_t j = 0; j < n; ++j) {
@@ -129,6 +136,28 @@ struct CalibrationModel::Impl {
     std::vector<Plane> planes;
     std::vector<Position> positions;
     Angles angles;
+    int max_iterations = 200;
+
+    // The block evaluation: trials in groups of `lanes`, with every input's nominal value and
+    // every angle's nominal sine and cosine repeated `lanes` times.
+    static constexpr std::size_t lanes = 8;
+    std::vector<double> lane_nominal, lane_s0, lane_c0;
+};
+
+/// The block evaluation (calibration_block.hpp): `count` trials in the BlockModelFunction
+/// layout, inputs mapped to the full layout by `map`.
+using BlockKernel = void (*)(const CalibrationPlan& plan, std::size_t count,
+                             std::span<const double> x, std::span<double> y, double tol,
+                             const std::vector<std::size_t>& map);
+
+} // namespace detail
+
+struct CalibrationModel::Impl : detail::CalibrationPlan {
+    static inline const std::array<std::string, 9> element_names = {
+        "Sxx", "Sxy", "Sxz", "Syx", "Syy", "Syz", "Szx", "Szy", "Szz"};
+    static constexpr const char* axis_letter[3] = {"x", "y", "z"};
+    static constexpr const char* component_letter[3] = {"X", "Y", "Z"};
+
     std::vector<ModelInput> all;     // the full layout, constants included
     std::vector<std::size_t> active; // indices into `all` of the exposed inputs
     std::vector<ModelInput> exposed;
@@ -139,7 +168,7 @@ struct CalibrationModel::Impl {
     SensitivitySolution nominal;
     double tolerance = 1e-13;
     double mc_tolerance = 1e-5;
-    int max_iterations = 200;
+    detail::BlockKernel block_kernel = nullptr; // for the instruction set the CPU has
 
     // Scratch of evaluate(); sized once.
     mutable std::vector<double> full;
@@ -150,6 +179,7 @@ struct CalibrationModel::Impl {
     mutable std::vector<Complex> rot;
     mutable std::vector<std::array<double, 20>> g_all; // G_p of solve(), padded
     mutable int last_iterations = 0;
+    mutable const std::vector<std::size_t>* full_layout = nullptr; // the map `full` was filled by
 
     void evaluate_angles(const double* x) const;
     void build_accelerations(const double* x) const;
@@ -161,6 +191,15 @@ struct CalibrationModel::Impl {
             // Inputs of the other layout (mc_inputs() with function(), or the reverse).
             std::fill(y.begin(), y.end(), std::numeric_limits<double>::quiet_NaN());
             return;
+        }
+        if (full_layout != &map) {
+            // The other layout left its own inputs in `full` (the GUM layout's quantisation
+            // inputs, which the Monte Carlo layout folds into the fits): back to the nominal
+            // values, so that a result does not depend on the calls before it.
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                full[i] = all[i].value;
+            }
+            full_layout = &map;
         }
         for (std::size_t i = 0; i < map.size(); ++i) {
             full[map[i]] = x[i];

@@ -1,7 +1,8 @@
 // JCGM 101:2008 §6.4 distributions (parameters, moments, the sampling formulas of the
 // standard) and the xoshiro256++ generator with a ziggurat normal.
-#include <triaxcal/engine/distributions.hpp>
 #include "text.hpp"
+
+#include <triaxcal/engine/distributions.hpp>
 
 #include <cmath>
 #include <limits>
@@ -12,7 +13,9 @@ namespace triaxcal::engine {
 
 namespace {
 
-std::string num(double v) { return detail::format_number(v, 10); }
+std::string num(double v) {
+    return detail::format_number(v, 10);
+}
 
 Error param_error(std::string_view dist, const std::string& what) {
     return make_error(std::string(dist) + ": " + what);
@@ -56,8 +59,61 @@ const ZigguratTable& ziggurat() {
     return table;
 }
 
-constexpr std::uint64_t rotl(std::uint64_t x, int k) {
-    return (x << k) | (x >> (64 - k));
+// k·2⁻⁵³ with k the top 53 bits of a draw, exact; k = 0 (probability 2⁻⁵³) is redrawn so that
+// the logarithms of the exponential and gamma samplers stay finite. The signed conversion is a
+// single instruction (k < 2⁵³), the unsigned one is not on x86-64 before AVX-512.
+inline double uniform_open(Rng& rng) {
+    std::uint64_t k = 0;
+    do {
+        k = rng.next() >> 11;
+    } while (k == 0);
+    return static_cast<double>(static_cast<std::int64_t>(k)) * 0x1.0p-53;
+}
+
+// The rare part of the ziggurat (~1 % of draws): the base strip's tail or a wedge. Returns
+// false when the candidate x is rejected, and the caller draws again.
+[[gnu::noinline]] bool normal_slow(const ZigguratTable& z, Rng& rng, unsigned i, double u, double x,
+                                   double& out) {
+    if (i == 0) {
+        // Base strip beyond r: the tail by Marsaglia's exponential rejection (2000, §4).
+        double tx = 0.0;
+        double ty = 0.0;
+        do {
+            tx = -std::log(uniform_open(rng)) / z.x[1];
+            ty = -std::log(uniform_open(rng));
+        } while (2.0 * ty < tx * tx);
+        out = u < 0.0 ? -(z.x[1] + tx) : z.x[1] + tx;
+        return true;
+    }
+    // Wedge: accept if a uniform height under the layer falls below the density.
+    if (z.f[i] + (z.f[i + 1] - z.f[i]) * uniform_open(rng) < std::exp(-0.5 * x * x)) {
+        out = x;
+        return true;
+    }
+    return false;
+}
+
+// Standard normal by the ziggurat; the common case (inside a layer's core rectangle, ~99 %)
+// inline, so that bulk draws run without calls.
+inline double normal_fast(const ZigguratTable& z, Rng& rng) {
+    for (;;) {
+        const std::uint64_t bits = rng.next();
+        const auto i = static_cast<unsigned>(bits & 0xffU);
+        // Top 53 bits → u on [−1, 1) in steps of 2⁻⁵²; the low 8 bits chose the layer.
+        const double u =
+            static_cast<double>(static_cast<std::int64_t>(bits >> 11)) * 0x1.0p-52 - 1.0;
+        const double x = u * z.x[i];
+        if (std::abs(x) < z.x[i + 1])
+            return x;
+        // Through a copy: the caller's generator is not address-taken, so that its state can
+        // stay in registers along the fast path.
+        double out = 0.0;
+        Rng slow = rng;
+        const bool accepted = normal_slow(z, slow, i, u, x, out);
+        rng = slow;
+        if (accepted)
+            return out;
+    }
 }
 
 constexpr std::uint64_t splitmix64(std::uint64_t& x) {
@@ -345,52 +401,12 @@ std::array<std::uint64_t, 4> Rng::state() const {
     return {s_[0], s_[1], s_[2], s_[3]};
 }
 
-std::uint64_t Rng::next() {
-    const std::uint64_t result = rotl(s_[0] + s_[3], 23) + s_[0];
-    const std::uint64_t t = s_[1] << 17;
-    s_[2] ^= s_[0];
-    s_[3] ^= s_[1];
-    s_[1] ^= s_[2];
-    s_[0] ^= s_[3];
-    s_[2] ^= t;
-    s_[3] = rotl(s_[3], 45);
-    return result;
-}
-
 double Rng::uniform() {
-    // k·2⁻⁵³ with k the top 53 bits is exact; k = 0 (probability 2⁻⁵³) is redrawn so that the
-    // logarithms of the exponential and gamma samplers stay finite.
-    std::uint64_t k = 0;
-    do {
-        k = next() >> 11;
-    } while (k == 0);
-    return static_cast<double>(k) * 0x1.0p-53;
+    return uniform_open(*this);
 }
 
 double Rng::normal() {
-    const ZigguratTable& z = ziggurat();
-    for (;;) {
-        const std::uint64_t bits = next();
-        const auto i = static_cast<unsigned>(bits & 0xffU);
-        // Top 53 bits → u on [−1, 1) in steps of 2⁻⁵²; the low 8 bits chose the layer.
-        const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;
-        const double x = u * z.x[i];
-        if (std::abs(x) < z.x[i + 1])
-            return x; // inside the layer's core rectangle (~99 %)
-        if (i == 0) {
-            // Base strip beyond r: the tail by Marsaglia's exponential rejection (2000, §4).
-            double tx = 0.0;
-            double ty = 0.0;
-            do {
-                tx = -std::log(uniform()) / z.x[1];
-                ty = -std::log(uniform());
-            } while (2.0 * ty < tx * tx);
-            return u < 0.0 ? -(z.x[1] + tx) : z.x[1] + tx;
-        }
-        // Wedge: accept if a uniform height under the layer falls below the density.
-        if (z.f[i] + (z.f[i + 1] - z.f[i]) * uniform() < std::exp(-0.5 * x * x))
-            return x;
-    }
+    return normal_fast(ziggurat(), *this);
 }
 
 void Rng::jump() {
@@ -431,17 +447,24 @@ void sample_strided(const Distribution& distribution, Rng& rng, std::span<double
             p[k] = distribution.a;
         return;
     case DistributionKind::normal: {
+        // The generator's state in a local copy stays in registers (the stores through p
+        // could otherwise alias it as far as the compiler knows).
+        const ZigguratTable& z = ziggurat();
         const double m = distribution.a;
         const double s = distribution.b;
+        Rng local = rng;
         for (std::size_t k = 0; k < n; k += stride)
-            p[k] = m + s * rng.normal();
+            p[k] = m + s * normal_fast(z, local);
+        rng = local;
         return;
     }
     case DistributionKind::rectangular: {
         const double lo = distribution.a;
         const double w = distribution.b - distribution.a;
+        Rng local = rng;
         for (std::size_t k = 0; k < n; k += stride)
-            p[k] = lo + w * rng.uniform();
+            p[k] = lo + w * uniform_open(local);
+        rng = local;
         return;
     }
     default:

@@ -3,11 +3,16 @@
 // Trials run in blocks. Block b draws from its own stream, the seed's generator jumped b times,
 // so a run is reproducible from its seed whatever the thread count, and blocks can be spread
 // over threads. Inside a block, chunks of trials (about 256 KiB of inputs, so the buffer stays
-// in cache however many inputs there are) are generated input by input into a reusable
-// trial-major buffer (one dispatch per input and chunk) and the model is called once per trial
-// on a row of it: no allocation per trial.
-#include <triaxcal/engine/montecarlo.hpp>
+// in cache however many inputs there are) are generated input by input into a reusable buffer
+// (one dispatch per input and chunk): trial-major for a ModelFunction, called once per trial on
+// a row, or input-major for a BlockModelFunction, called once per chunk. The draws are the same
+// either way. Each chunk's outputs are stored and their moments merged into the block's while
+// they are in cache (montecarlo_impl.hpp).
+#include "montecarlo_impl.hpp"
+#include "montecarlo_tails.hpp"
 #include "text.hpp"
+
+#include <triaxcal/engine/montecarlo.hpp>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -25,12 +30,8 @@ namespace {
 
 constexpr double nan_v = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) { return detail::format_number(v, 6); }
-
-// q = ⌊pM + ½⌋ of JCGM 101 §7.7, kept inside [1, M − 1] so that both end points exist.
-std::size_t coverage_count(std::size_t m, double p) {
-    const auto q = static_cast<std::size_t>(std::floor(p * static_cast<double>(m) + 0.5));
-    return std::clamp<std::size_t>(q, 1, m - 1);
+std::string num(double v) {
+    return detail::format_number(v, 6);
 }
 
 // How the inputs of one trial are drawn; immutable once the run starts.
@@ -56,37 +57,44 @@ struct BlockStats {
     double high = 0.0;
 };
 
-// Per-thread buffers, sized once: inputs of one chunk; a block of values for the adaptive
-// estimates.
+// Per-thread buffers, sized once: inputs and outputs of one chunk, scratch for its moments and
+// for a block's adaptive estimates.
 struct Worker {
-    std::vector<double> x; ///< chunk × n, one trial per row
-    std::vector<double> y;
+    detail::RawBuffer<double> x; ///< chunk × n: a trial per row, or an input per row (block model)
+    std::vector<double> y;       ///< m: one trial's outputs
+    std::vector<double> ys;      ///< m × chunk, one output per row
+    std::vector<double> dev;     ///< m × chunk
+    detail::Moments chunk;
     Eigen::MatrixXd z;
     Eigen::MatrixXd w;
     std::vector<double> scratch;
 
     explicit Worker(const Plan& plan)
-        : x(plan.chunk * plan.n), y(plan.m),
+        : y(plan.m), ys(plan.chunk * plan.m), dev(plan.chunk * plan.m),
           z(static_cast<Eigen::Index>(plan.group.size()), static_cast<Eigen::Index>(plan.chunk)),
-          w(z.rows(), z.cols()), scratch(plan.block_size) {}
+          w(z.rows(), z.cols()) {
+        x.reserve(plan.chunk * plan.n);
+    }
 };
 
 struct Run {
     const Plan& plan;
-    const ModelFunction& model;
+    const ModelFunction* model; ///< one of the two
+    const BlockModelFunction* block_model;
     std::span<const std::string> output_names;
     const std::atomic<bool>* cancel;
-    bool block_stats;                           ///< adaptive: per-block estimates
-    Rng head;                                   ///< the next block's stream
-    std::size_t total_trials = 0;               ///< fixed mode: the last block may be short
-    std::vector<Worker> workers;                ///< one per thread
-    std::vector<Rng> block_rng;                 ///< block b: the seed's generator jumped b times
-    std::vector<std::vector<double>> values;    ///< per output, one value per trial
-    std::vector<std::vector<BlockStats>> stats; ///< per block, per output (adaptive)
+    bool block_stats;                              ///< adaptive: per-block estimates
+    Rng head;                                      ///< the next block's stream
+    std::size_t total_trials = 0;                  ///< fixed mode: the last block may be short
+    std::vector<Worker> workers;                   ///< one per thread
+    std::vector<Rng> block_rng;                    ///< block b: the seed's generator jumped b times
+    std::vector<detail::RawBuffer<double>> values; ///< per output, one value per trial
+    std::vector<detail::Moments> moments;          ///< per block
+    std::vector<std::vector<BlockStats>> stats;    ///< per block, per output (adaptive)
 
-    Run(const Plan& p, const ModelFunction& f, std::span<const std::string> names,
-        const McOptions& options)
-        : plan(p), model(f), output_names(names), cancel(options.cancel),
+    Run(const Plan& p, const ModelFunction* f, const BlockModelFunction* g,
+        std::span<const std::string> names, const McOptions& options)
+        : plan(p), model(f), block_model(g), output_names(names), cancel(options.cancel),
           block_stats(options.adaptive), head(options.seed), values(p.m) {}
 
     std::size_t block_count(std::size_t b) const {
@@ -94,86 +102,127 @@ struct Run {
     }
 };
 
+// x: the trial's first input, the next one `stride` further on.
 std::string describe_trial(const Plan& plan, std::span<const std::string> output_names,
-                           std::size_t j, double yj, std::size_t trial, const double* x) {
+                           std::size_t j, double yj, std::size_t trial, const double* x,
+                           std::size_t stride) {
     std::string s = "model output '" + output_names[j] + "' is " + num(yj) + " in trial " +
                     std::to_string(trial + 1) + " at ";
     for (std::size_t i = 0; i < plan.n && i < 8; ++i)
-        s += (i ? ", " : "") + plan.input_names[i] + " = " + num(x[i]);
+        s += (i ? ", " : "") + plan.input_names[i] + " = " + num(x[i * stride]);
     if (plan.n > 8)
         s += ", …";
     return s;
 }
 
-void compute_block_stats(const Run& run, Worker& wk, std::size_t offset, std::size_t count,
+// The adaptive rule's estimates of one block: mean and u from its moments, the end points of
+// the probabilistically symmetric interval by selection.
+void compute_block_stats(const Run& run, Worker& wk, std::size_t b, std::size_t count,
                          std::vector<BlockStats>& out) {
-    const std::size_t q = coverage_count(count, run.plan.p);
+    const std::size_t q = detail::coverage_count(count, run.plan.p);
     const std::size_t r = (count - q + 1) / 2; // 1-based rank of the lower end point
+    const detail::Moments& mo = run.moments[b];
+    wk.scratch.resize(count);
     for (std::size_t j = 0; j < run.plan.m; ++j) {
-        const double* v = run.values[j].data() + offset;
-        double sum = 0.0;
-        for (std::size_t t = 0; t < count; ++t)
-            sum += v[t];
-        const double mean = sum / static_cast<double>(count);
-        double ss = 0.0;
-        for (std::size_t t = 0; t < count; ++t)
-            ss += (v[t] - mean) * (v[t] - mean);
+        const double* v = run.values[j].data() + b * run.plan.block_size;
         std::copy(v, v + count, wk.scratch.begin());
         auto first = wk.scratch.begin();
         const auto hi = first + static_cast<std::ptrdiff_t>(r + q - 1);
         std::nth_element(first, hi, first + static_cast<std::ptrdiff_t>(count));
         const auto lo = first + static_cast<std::ptrdiff_t>(r - 1);
         std::nth_element(first, lo, hi);
-        out[j] = {mean, std::sqrt(ss / static_cast<double>(count - 1)), *lo, *hi};
+        out[j] = {mo.mean[j], std::sqrt(mo.at(j, j) / static_cast<double>(count - 1)), *lo, *hi};
     }
+}
+
+// Draws the inputs of cnt trials into xb: input i of trial t at xb[i·is + t·ts].
+void draw_chunk(const Plan& plan, Worker& wk, Rng& rng, std::size_t cnt, std::size_t is,
+                std::size_t ts) {
+    double* xb = wk.x.data();
+    if (!plan.group.empty()) { // correlated normals first: x = μ + σ·(L·z)
+        const auto g = static_cast<Eigen::Index>(plan.group.size());
+        const auto c = static_cast<Eigen::Index>(cnt);
+        for (Eigen::Index t = 0; t < c; ++t)
+            for (Eigen::Index k = 0; k < g; ++k)
+                wk.z(k, t) = rng.normal();
+        wk.w.leftCols(c).noalias() = plan.factor * wk.z.leftCols(c);
+        for (Eigen::Index t = 0; t < c; ++t) {
+            for (Eigen::Index k = 0; k < g; ++k)
+                xb[plan.group[static_cast<std::size_t>(k)] * is +
+                   static_cast<std::size_t>(t) * ts] =
+                    plan.group_mean(k) + plan.group_sd(k) * wk.w(k, t);
+        }
+    }
+    for (const std::size_t i : plan.independent)
+        sample_strided(plan.dists[i], rng, std::span<double>(xb + i * is, (cnt - 1) * ts + 1), ts);
+}
+
+// The model over one chunk, its outputs into wk.ys (output j of trial t at ys[j·cnt + t]).
+// Returns an empty string or what went wrong (the first trial with a non-finite output).
+std::string evaluate_chunk(Run& run, Worker& wk, std::size_t cnt, std::size_t offset) {
+    const Plan& plan = run.plan;
+    const std::size_t n = plan.n, m = plan.m;
+    double* ys = wk.ys.data();
+    if (run.block_model) {
+        std::fill(ys, ys + m * cnt, nan_v); // an output the model forgot shows up as NaN
+        (*run.block_model)(cnt, std::span<const double>(wk.x.data(), n * cnt),
+                           std::span<double>(ys, m * cnt));
+        bool bad = false;
+        for (std::size_t k = 0; k < m * cnt; ++k)
+            bad |= !std::isfinite(ys[k]);
+        if (!bad)
+            return {};
+        for (std::size_t t = 0; t < cnt; ++t)
+            for (std::size_t j = 0; j < m; ++j)
+                if (!std::isfinite(ys[j * cnt + t]))
+                    return describe_trial(plan, run.output_names, j, ys[j * cnt + t], offset + t,
+                                          wk.x.data() + t, cnt);
+        return {};
+    }
+    const std::span<double> y(wk.y);
+    for (std::size_t t = 0; t < cnt; ++t) {
+        const double* x = wk.x.data() + t * n;
+        std::fill(y.begin(), y.end(), nan_v);
+        (*run.model)(std::span<const double>(x, n), y);
+        bool bad = false;
+        for (std::size_t j = 0; j < m; ++j) {
+            ys[j * cnt + t] = y[j];
+            bad |= !std::isfinite(y[j]);
+        }
+        if (bad) {
+            for (std::size_t j = 0; j < m; ++j)
+                if (!std::isfinite(y[j]))
+                    return describe_trial(plan, run.output_names, j, y[j], offset + t, x, 1);
+        }
+    }
+    return {};
 }
 
 // One block of trials; returns an empty string or what went wrong.
 std::string run_block(Run& run, Worker& wk, std::size_t b) {
     const Plan& plan = run.plan;
-    const std::size_t n = plan.n;
     const std::size_t count = run.block_count(b);
     Rng rng = run.block_rng[b];
-    double* xb = wk.x.data();
-    const std::span<double> y(wk.y);
+    detail::Moments& acc = run.moments[b];
+    acc.reset(plan.m);
     for (std::size_t done = 0; done < count; done += plan.chunk) {
         const std::size_t cnt = std::min(plan.chunk, count - done);
         const std::size_t offset = b * plan.block_size + done;
-        if (!plan.group.empty()) { // correlated normals first: x = μ + σ·(L·z)
-            const auto g = static_cast<Eigen::Index>(plan.group.size());
-            const auto c = static_cast<Eigen::Index>(cnt);
-            for (Eigen::Index t = 0; t < c; ++t)
-                for (Eigen::Index k = 0; k < g; ++k)
-                    wk.z(k, t) = rng.normal();
-            wk.w.leftCols(c).noalias() = plan.factor * wk.z.leftCols(c);
-            for (Eigen::Index t = 0; t < c; ++t) {
-                double* row = xb + static_cast<std::size_t>(t) * n;
-                for (Eigen::Index k = 0; k < g; ++k)
-                    row[plan.group[static_cast<std::size_t>(k)]] =
-                        plan.group_mean(k) + plan.group_sd(k) * wk.w(k, t);
-            }
-        }
-        for (const std::size_t i : plan.independent)
-            sample_strided(plan.dists[i], rng, std::span<double>(xb + i, (cnt - 1) * n + 1), n);
-
-        for (std::size_t t = 0; t < cnt; ++t) {
-            const double* x = xb + t * n;
-            std::fill(y.begin(), y.end(), nan_v); // an output the model forgot shows up as NaN
-            run.model(std::span<const double>(x, n), y);
-            bool bad = false;
-            for (std::size_t j = 0; j < plan.m; ++j) {
-                run.values[j][offset + t] = y[j];
-                bad |= !std::isfinite(y[j]);
-            }
-            if (bad) {
-                for (std::size_t j = 0; j < plan.m; ++j)
-                    if (!std::isfinite(y[j]))
-                        return describe_trial(plan, run.output_names, j, y[j], offset + t, x);
-            }
-        }
+        if (run.block_model)
+            draw_chunk(plan, wk, rng, cnt, cnt, 1);
+        else
+            draw_chunk(plan, wk, rng, cnt, 1, plan.n);
+        std::string e = evaluate_chunk(run, wk, cnt, offset);
+        if (!e.empty())
+            return e;
+        for (std::size_t j = 0; j < plan.m; ++j)
+            std::memcpy(run.values[j].data() + offset, wk.ys.data() + j * cnt,
+                        cnt * sizeof(double));
+        wk.chunk.assign(wk.ys.data(), cnt, plan.m, wk.dev.data());
+        acc.merge(wk.chunk);
     }
     if (run.block_stats)
-        compute_block_stats(run, wk, b * plan.block_size, count, run.stats[b]);
+        compute_block_stats(run, wk, b, count, run.stats[b]);
     return {};
 }
 
@@ -184,6 +233,8 @@ Result<bool> run_blocks(Run& run, std::size_t b0, std::size_t b1) {
         run.block_rng.push_back(run.head);
         run.head.jump();
     }
+    if (run.moments.size() < b1)
+        run.moments.resize(b1);
     if (run.block_stats && run.stats.size() < b1)
         run.stats.resize(b1, std::vector<BlockStats>(run.plan.m));
     std::atomic<std::size_t> next{b0};
@@ -269,23 +320,6 @@ bool stabilised(const Run& run, std::size_t h, int n_dig) {
         }
     }
     return true;
-}
-
-void ensure_size(std::vector<double>& v, std::size_t size) {
-    if (v.capacity() < size)
-        v.reserve(std::max(size, 2 * v.capacity()));
-    v.resize(size);
-}
-
-// Exact: nth_element splits off each tail, which is then sorted.
-void order_tails_exact(std::vector<double>& v, std::size_t q) {
-    const std::size_t m = v.size();
-    const auto first = v.begin();
-    const auto tail = static_cast<std::ptrdiff_t>(m - q);
-    std::nth_element(first, first + tail, v.end());
-    std::sort(first, first + tail);
-    std::nth_element(first + tail, first + static_cast<std::ptrdiff_t>(q), v.end());
-    std::sort(first + static_cast<std::ptrdiff_t>(q), v.end());
 }
 
 // Plan construction: validation of the inputs, correlations and their factorisation.
@@ -374,58 +408,15 @@ Result<Plan> make_plan(std::span<const McInput> inputs, const Eigen::MatrixXd& c
 // back: all that the interval rules read (the middle is left in no particular order; mean, u
 // and correlations are computed before). Thresholds a little inside each tail, read off a
 // strided subsample (the values are in trial order, so it is a random sample), let one pass
-// collect a superset of each tail; only those few are selected and sorted. If a threshold
-// falls short (margin 6 binomial standard deviations), the exact way is taken.
+// collect a superset of each tail; only those few are sorted (radix sort). If a threshold falls
+// short (margin 6 binomial standard deviations), the exact way is taken.
 void order_tails(std::vector<double>& v, double p) {
-    const std::size_t m = v.size();
-    if (m < 2)
-        return;
-    const std::size_t q = coverage_count(m, p);
-    const std::size_t tail = m - q;
-    if (2 * tail >= m) {
-        std::sort(v.begin(), v.end());
-        return;
-    }
-    constexpr std::size_t s = 16'384;
-    if (m < 8 * s) {
-        order_tails_exact(v, q);
-        return;
-    }
-    std::vector<double> sub(s);
-    const std::size_t stride = m / s;
-    for (std::size_t k = 0; k < s; ++k)
-        sub[k] = v[k * stride];
-    std::sort(sub.begin(), sub.end());
-    const double f = static_cast<double>(tail) / static_cast<double>(m);
-    const double margin = 6.0 * std::sqrt(f * (1.0 - f) * static_cast<double>(s)) + 8.0;
-    const auto rank =
-        std::min(s / 2 - 1, static_cast<std::size_t>(f * static_cast<double>(s) + margin));
-    const double t_lo = sub[rank];
-    const double t_hi = sub[s - 1 - rank];
-    std::vector<double> lo, hi;
-    if (t_lo < t_hi) {
-        const std::size_t guess = (rank + 1) * stride + (rank + 1) * stride / 8;
-        lo.reserve(guess);
-        hi.reserve(guess);
-        for (const double x : v) {
-            if (x <= t_lo)
-                lo.push_back(x);
-            else if (x >= t_hi)
-                hi.push_back(x);
-        }
-    }
-    if (lo.size() < tail || hi.size() < tail) {
-        order_tails_exact(v, q);
-        return;
-    }
-    const auto t = static_cast<std::ptrdiff_t>(tail);
-    std::nth_element(lo.begin(), lo.begin() + t, lo.end());
-    std::sort(lo.begin(), lo.begin() + t);
-    const auto hi_first = hi.end() - t;
-    std::nth_element(hi.begin(), hi_first, hi.end());
-    std::sort(hi_first, hi.end());
-    std::copy(lo.begin(), lo.begin() + t, v.begin());
-    std::copy(hi_first, hi.end(), v.begin() + static_cast<std::ptrdiff_t>(q));
+    order_tails(std::span<double>(v), p);
+}
+
+void order_tails(std::span<double> v, double p) {
+    detail::SortScratch scratch;
+    detail::order_tails_with(v, p, scratch);
 }
 
 CoverageInterval symmetric_interval(std::span<const double> sorted, double p) {
@@ -434,7 +425,7 @@ CoverageInterval symmetric_interval(std::span<const double> sorted, double p) {
         return {nan_v, nan_v};
     if (m == 1)
         return {sorted[0], sorted[0]};
-    const std::size_t q = coverage_count(m, p);
+    const std::size_t q = detail::coverage_count(m, p);
     const std::size_t r = (m - q + 1) / 2; // r = (M − q)/2, or (M − q + 1)/2 when that is odd
     return {sorted[r - 1], sorted[r + q - 1]};
 }
@@ -445,7 +436,7 @@ CoverageInterval shortest_interval(std::span<const double> sorted, double p) {
         return {nan_v, nan_v};
     if (m == 1)
         return {sorted[0], sorted[0]};
-    const std::size_t q = coverage_count(m, p);
+    const std::size_t q = detail::coverage_count(m, p);
     std::size_t best = 0;
     double width = sorted[q] - sorted[0];
     for (std::size_t r = 1; r + q < m; ++r) {
@@ -486,15 +477,16 @@ GumValidation validate_gum(const GumOutput& gum, const McOutput& mc, int signifi
     return v;
 }
 
-Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
-                                 const Eigen::MatrixXd& input_correlation,
-                                 std::span<const std::string> output_names,
-                                 const ModelFunction& model, const McOptions& options) {
+namespace {
+
+Result<McResult> run(std::span<const McInput> inputs, const Eigen::MatrixXd& input_correlation,
+                     std::span<const std::string> output_names, const ModelFunction* model,
+                     const BlockModelFunction* block_model, const McOptions& options) {
     if (inputs.empty())
         return make_error("the Monte Carlo method needs at least one input");
     if (output_names.empty())
         return make_error("the Monte Carlo method needs at least one output");
-    if (!model)
+    if ((model && !*model) || (block_model && !*block_model))
         return make_error("no model function given");
     const double p = options.coverage_probability;
     if (!(p > 0.0 && p < 1.0))
@@ -515,7 +507,7 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
         return make_error("trials " + std::to_string(options.trials) + " must be at least 2");
     }
 
-    Run run(plan, model, output_names, options);
+    Run run(plan, model, block_model, output_names, options);
     const std::size_t threads =
         options.threads == 0 ? std::max(1U, std::thread::hardware_concurrency()) : options.threads;
     for (std::size_t k = 0; k < threads; ++k)
@@ -526,7 +518,7 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
     if (!options.adaptive) {
         run.total_trials = options.trials;
         for (auto& v : run.values)
-            v.resize(options.trials);
+            v.reserve(options.trials, 0);
         auto ok = run_blocks(run, 0, (options.trials + bs - 1) / bs);
         if (!ok)
             return ok.error();
@@ -539,9 +531,9 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
         result.converged = false;
         while (h < max_blocks && !result.converged) {
             const std::size_t b1 = std::min(max_blocks, h + threads);
-            run.total_trials = b1 * bs;
             for (auto& v : run.values)
-                ensure_size(v, run.total_trials);
+                v.reserve(b1 * bs, h * bs);
+            run.total_trials = b1 * bs;
             auto ok = run_blocks(run, h, b1);
             if (!ok)
                 return ok.error();
@@ -554,70 +546,58 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
             }
         }
         run.total_trials = h * bs;
-        for (auto& v : run.values)
-            v.resize(run.total_trials);
     }
     const std::size_t total = run.total_trials;
     result.trials = total;
 
-    // Summaries: mean and u in two passes, the correlation while the trials are still aligned,
-    // then the intervals from the ordered tails (a full sort only when the values are kept).
+    // Summaries: mean, u and correlations from the blocks' moments merged in block order, then
+    // the intervals from the ordered tails (a full sort only when the values are kept).
+    detail::Moments all;
+    all.reset(plan.m);
+    for (std::size_t b = 0; b * bs < total; ++b)
+        all.merge(run.moments[b]);
     const auto md = static_cast<Eigen::Index>(plan.m);
+    const double dof = static_cast<double>(total - 1);
     result.outputs.resize(plan.m);
     for (std::size_t j = 0; j < plan.m; ++j) {
-        const std::vector<double>& v = run.values[j];
-        double sum = 0.0;
-        for (const double y : v)
-            sum += y;
-        const double mean = sum / static_cast<double>(total);
-        double ss = 0.0;
-        for (const double y : v)
-            ss += (y - mean) * (y - mean);
         McOutput& out = result.outputs[j];
         out.name = output_names[j];
         out.coverage_probability = p;
-        out.mean = mean;
-        out.u = std::sqrt(ss / static_cast<double>(total - 1));
+        out.mean = all.mean[j];
+        out.u = std::sqrt(all.at(j, j) / dof);
     }
     result.correlation = Eigen::MatrixXd::Identity(md, md);
     for (std::size_t a = 0; a < plan.m; ++a) {
         for (std::size_t b = a + 1; b < plan.m; ++b) {
-            const double* ya = run.values[a].data();
-            const double* yb = run.values[b].data();
-            const double ma = result.outputs[a].mean;
-            const double mb = result.outputs[b].mean;
-            double s = 0.0;
-            for (std::size_t t = 0; t < total; ++t)
-                s += (ya[t] - ma) * (yb[t] - mb);
-            const double den =
-                static_cast<double>(total - 1) * result.outputs[a].u * result.outputs[b].u;
-            const double r = den > 0.0 ? s / den : 0.0;
+            const double den = dof * result.outputs[a].u * result.outputs[b].u;
+            const double r = den > 0.0 ? all.at(a, b) / den : 0.0;
             result.correlation(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = r;
             result.correlation(static_cast<Eigen::Index>(b), static_cast<Eigen::Index>(a)) = r;
         }
     }
-    const auto intervals = [&](std::size_t j) {
-        std::vector<double>& v = run.values[j];
+    const std::size_t stride = std::min(threads, plan.m);
+    std::vector<detail::SortScratch> tails(stride);
+    const auto intervals = [&](std::size_t j, std::size_t k) {
         McOutput& out = result.outputs[j];
-        if (options.keep_values)
-            std::sort(v.begin(), v.end());
-        else
-            order_tails(v, p);
+        std::span<double> v(run.values[j].data(), total);
+        if (options.keep_values) {
+            out.values.assign(v.begin(), v.end());
+            v = out.values;
+            detail::radix_sort(v, tails[k]);
+        } else {
+            detail::order_tails_with(v, p, tails[k]);
+        }
         const CoverageInterval sym = symmetric_interval(v, p);
         const CoverageInterval sho = shortest_interval(v, p);
         out.interval_symmetric_low = sym.low;
         out.interval_symmetric_high = sym.high;
         out.interval_shortest_low = sho.low;
         out.interval_shortest_high = sho.high;
-        if (options.keep_values)
-            out.values = std::move(v);
-        else
-            std::vector<double>().swap(v);
+        run.values[j] = detail::RawBuffer<double>(); // freed as soon as it is done with
     };
-    const std::size_t stride = std::min(threads, plan.m);
     const auto share = [&](std::size_t k) {
         for (std::size_t j = k; j < plan.m; j += stride)
-            intervals(j);
+            intervals(j, k);
     };
     std::vector<std::thread> pool;
     for (std::size_t k = 1; k < stride; ++k)
@@ -626,6 +606,22 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
     for (auto& t : pool)
         t.join();
     return result;
+}
+
+} // namespace
+
+Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
+                                 const Eigen::MatrixXd& input_correlation,
+                                 std::span<const std::string> output_names,
+                                 const ModelFunction& model, const McOptions& options) {
+    return run(inputs, input_correlation, output_names, &model, nullptr, options);
+}
+
+Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
+                                 const Eigen::MatrixXd& input_correlation,
+                                 std::span<const std::string> output_names,
+                                 const BlockModelFunction& model, const McOptions& options) {
+    return run(inputs, input_correlation, output_names, nullptr, &model, options);
 }
 
 } // namespace triaxcal::engine

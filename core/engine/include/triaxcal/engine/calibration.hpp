@@ -147,13 +147,18 @@ struct CalibrationModelOptions {
     double tolerance = 1e-13;
     double mc_tolerance = 1e-5;
     int max_iterations = 200;
+    /// The block evaluations (block_function(), mc_block_function()) use AVX2 where the CPU has
+    /// it: about twice as fast, and the same results bit for bit (no fused multiply-add).
+    /// false: the baseline x86-64 code everywhere (to check that claim).
+    bool wide_vectors = true;
 };
 
 /// The calibration of one frequency as a model function x → S (row-major Sxx, Sxy, …, Szz).
 /// Built once; evaluate() allocates nothing (it works in scratch owned by the model), warm-starts
 /// each solve from the nominal phases θ_p and turns precomputed nominal sines and cosines by the
-/// small deviations of the angles. Not thread-safe (the scratch is shared): one model per
-/// thread, and run_monte_carlo with threads = 1 on its functions.
+/// small deviations of the angles. evaluate(), function() and mc_function() are not thread-safe
+/// (the scratch is shared): one model per thread, and run_monte_carlo with threads = 1 on them.
+/// The block functions are, and are what the Monte Carlo runs (several times faster).
 class CalibrationModel {
 public:
     /// Validates the point (errors name the plane, position or value to fix) and solves it once
@@ -185,6 +190,13 @@ public:
     ModelFunction function() const;
     /// The model over mc_inputs(), with the Monte Carlo tolerance.
     ModelFunction mc_function() const;
+    /// function() over blocks of trials (montecarlo.hpp), vectorised across trials: for each
+    /// trial the S of function() to rounding (10⁻¹² relative). Unlike function() it shares no
+    /// scratch, so it may be called from several threads at once; it does not set
+    /// last_iterations().
+    BlockModelFunction block_function() const;
+    /// mc_function() over blocks of trials: what evaluate_calibration's Monte Carlo runs.
+    BlockModelFunction mc_block_function() const;
     /// Iterations of the last evaluate()'s solve.
     int last_iterations() const;
 

@@ -4,6 +4,7 @@
 #include <triaxcal/engine/result.hpp>
 
 #include <array>
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -65,7 +66,18 @@ public:
     /// implementation's published sequences.
     static Rng from_state(const std::array<std::uint64_t, 4>& state);
     std::array<std::uint64_t, 4> state() const;
-    std::uint64_t next();
+    /// The next 64 bits. Inline: the Monte Carlo's bulk draws run it ~10⁸ times per second.
+    std::uint64_t next() {
+        const std::uint64_t result = std::rotl(s_[0] + s_[3], 23) + s_[0];
+        const std::uint64_t t = s_[1] << 17;
+        s_[2] ^= s_[0];
+        s_[3] ^= s_[1];
+        s_[1] ^= s_[2];
+        s_[0] ^= s_[3];
+        s_[2] ^= t;
+        s_[3] = std::rotl(s_[3], 45);
+        return result;
+    }
     /// Uniform on the open interval (0, 1).
     double uniform();
     /// Standard normal (ziggurat).

@@ -57,9 +57,21 @@ struct McOutput {
     double coverage_probability = 0.95; ///< the p of both intervals
 };
 
+/// y = f(x) for a block of `trials` trials at once, as structures of arrays: input i of trial t
+/// is x[i·trials + t], and the model writes output j of trial t to y[j·trials + t] (y holds NaN
+/// on entry, so an output the model forgets is reported). A model can then work across trials
+/// (vectorised, its set-up paid once per call). The rules of ModelFunction apply: no state
+/// between calls that changes results, and safe to call concurrently when threads > 1. A call
+/// holds at most max(16, 32768 / inputs) trials (about 256 KiB of inputs), and no more than a
+/// block.
+using BlockModelFunction =
+    std::function<void(std::size_t trials, std::span<const double> x, std::span<double> y)>;
+
 /// Trials run in blocks of max(⌈100/(1−p)⌉, 10⁴) (JCGM 101 §7.9.4 b); cancellation is checked
 /// and, when adaptive, the stopping rule applied after each block. Every output value is held
-/// until the end (8 bytes per output and trial), as the final intervals use all of them.
+/// until the end (8 bytes per output and trial), as the final intervals use all of them; mean,
+/// u and the correlations are accumulated block by block while the values are in cache (per
+/// block, then the blocks combined in order, so the thread count does not change them).
 struct McResult {
     std::vector<McOutput> outputs;
     std::size_t trials = 0;
@@ -75,6 +87,14 @@ Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
                                  const Eigen::MatrixXd& input_correlation,
                                  std::span<const std::string> output_names,
                                  const ModelFunction& model, const McOptions& options = {});
+
+/// The same with a model evaluated over blocks of trials. Each trial's inputs are the values
+/// drawn for it by the ModelFunction overload with the same seed, so both give the same results
+/// for models that compute the same outputs.
+Result<McResult> run_monte_carlo(std::span<const McInput> inputs,
+                                 const Eigen::MatrixXd& input_correlation,
+                                 std::span<const std::string> output_names,
+                                 const BlockModelFunction& model, const McOptions& options = {});
 
 /// JCGM 101 §8: the GUM interval y ± U is validated when both end-point differences with the
 /// Monte Carlo (probabilistically symmetric) interval are within the numerical tolerance δ of
@@ -108,7 +128,9 @@ CoverageInterval shortest_interval(std::span<const double> sorted, double p);
 
 /// Reorders values so that the two functions above read them as if sorted: the M − q smallest
 /// and the M − q largest in order, the middle in no particular order. O(M) for large M (about
-/// a fifth of a full sort at 10⁶ values); what run_monte_carlo does unless keep_values.
+/// a fortieth of a full std::sort at 10⁶ values); what run_monte_carlo does unless keep_values
+/// (which sorts all values, by radix sort).
 void order_tails(std::vector<double>& values, double p);
+void order_tails(std::span<double> values, double p);
 
 } // namespace triaxcal::engine
