@@ -22,7 +22,7 @@ triaxcal_add_test(NAME test_rig SOURCES test_rig.cpp
 
 # simulated rig (METHOD.md §1, docs/simulator.md)
 triaxcal_add_test(NAME test_sim_physics SOURCES test_sim_physics.cpp sim_bench.hpp
-    LIBS triaxcal_rig LABELS unit)
+    LIBS triaxcal_rig triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_serial_emulator SOURCES test_serial_emulator.cpp
     LIBS triaxcal_rig LABELS integration TIMEOUT 300)
 target_compile_definitions(test_serial_emulator PRIVATE
@@ -30,6 +30,6 @@ target_compile_definitions(test_serial_emulator PRIVATE
     TRIAXCAL_CLI="$<TARGET_FILE:triaxcal-cli>")
 add_dependencies(test_serial_emulator triaxcal-txb-emulator triaxcal-cli)
 triaxcal_add_test(NAME test_simulated_rig SOURCES test_simulated_rig.cpp sim_bench.hpp
-    LIBS triaxcal_rig LABELS unit)
+    LIBS triaxcal_rig triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_sim_calibration SOURCES test_sim_calibration.cpp sim_bench.hpp
-    LIBS triaxcal_rig LABELS unit)
+    LIBS triaxcal_rig triaxcal_session LABELS unit)

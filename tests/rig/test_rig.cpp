@@ -66,11 +66,9 @@ private slots:
 
         // The reference channel's acceleration (through the configured sensitivity) and the
         // level MEMS's z axis (through its true S_zz) measure the same vertical amplitude.
-        std::size_t ref = 0;
-        while (daq->roles[ref] != DaqChannelRole::reference_accelerometer) {
-            ++ref;
-        }
-        const auto fit_ref = engine::fit_sine3(daq->channels[ref], daq->sample_rate_hz, f_hz);
+        const auto ref = daq->channel_index(DaqChannelRole::reference_accelerometer);
+        QVERIFY2(ref, "the simulated DAQ has no reference channel");
+        const auto fit_ref = engine::fit_sine3(daq->channels[*ref], daq->sample_rate_hz, f_hz);
         QVERIFY(fit_ref.ok());
         const double s_ref = rig.simulation()->config().reference.sensitivity_v_per_ms2;
         const double a_ref = fit_ref->amplitude_rms() / s_ref;

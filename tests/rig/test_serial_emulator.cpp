@@ -2,7 +2,8 @@
 // emulator program (triaxcal-txb-emulator, the simulated rig's MEMS as its signal) serves TXB/1
 // on one end, and SerialMemsBoard over QSerialPort, or `triaxcal-cli mems record`, records on
 // the other. The reference is what the emulator says it sent: the samples of every frame it
-// sent intact (--sent, a raw file) and its counts (--log).
+// sent intact (--sent, a raw file) and its counts (--log). A SIGINT or SIGTERM sent to the CLI
+// mid-record must leave the samples received so far in the file, and say so.
 //
 // No sleeps: the test waits on the processes' output lines and on the recording thread, each
 // with a timeout.
@@ -12,6 +13,7 @@
 #include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -21,8 +23,10 @@
 #include <QThread>
 
 #include <atomic>
+#include <csignal>
 #include <memory>
 #include <optional>
+#include <sys/types.h>
 
 using namespace triaxcal;
 using namespace triaxcal::rig;
@@ -379,6 +383,55 @@ private slots:
                    QStringLiteral("1"), QStringLiteral("--out"), out});
         QCOMPARE(no_board.first, 1);
         QVERIFY(no_board.second.contains(QStringLiteral("cannot open serial port")));
+    }
+
+    void cli_interrupted_record_is_kept_data() {
+        QTest::addColumn<int>("signal_number");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("Ctrl-C") << int{SIGINT} << QStringLiteral("SIGINT");
+        QTest::newRow("SIGTERM") << int{SIGTERM} << QStringLiteral("SIGTERM");
+    }
+    // A signal during `mems record` stops the record through its stop token: the board gets
+    // its STOP, what was received is written, the JSON says interrupted, the exit status is 1.
+    void cli_interrupted_record_is_kept() {
+        QFETCH(int, signal_number);
+        QFETCH(QString, name);
+        PtyBench bench;
+        const QString started = bench.start(dir_, {QStringLiteral("--seed"), QStringLiteral("3")});
+        QVERIFY2(started.isEmpty(), qPrintable(started));
+        const QString out = dir_.filePath(QStringLiteral("interrupted-%1.bin").arg(name));
+        QProcess cli;
+        cli.start(QStringLiteral(TRIAXCAL_CLI),
+                  {QStringLiteral("--json"), QStringLiteral("mems"), QStringLiteral("record"),
+                   QStringLiteral("--port"), bench.host_end, QStringLiteral("--seconds"),
+                   QStringLiteral("60"), QStringLiteral("--out"), out});
+        QVERIFY(cli.waitForStarted(10000));
+        QVERIFY(bench.emulator_out.wait_for(QStringLiteral("streaming 2 s"), 20000));
+        QCOMPARE(::kill(static_cast<pid_t>(cli.processId()), signal_number), 0);
+        // Well before the 60 s: the stop token ends the record at the next poll.
+        QVERIFY(cli.waitForFinished(10000));
+        QCOMPARE(cli.exitStatus(), QProcess::NormalExit); // not killed by the signal
+        QCOMPARE(cli.exitCode(), 1);
+        const QString stderr_text = QString::fromUtf8(cli.readAllStandardError());
+        QVERIFY2(stderr_text.contains(QStringLiteral("interrupted by ") + name) &&
+                     stderr_text.contains(out),
+                 qPrintable(stderr_text));
+        const QJsonObject j = QJsonDocument::fromJson(cli.readAllStandardOutput()).object();
+        QCOMPARE(j.value(QLatin1String("interrupted")).toBool(false), true);
+        QCOMPARE(j.value(QLatin1String("signal")).toString(), name);
+        QCOMPARE(j.value(QLatin1String("cancelled")).toBool(false), true);
+        QCOMPARE(j.value(QLatin1String("complete")).toBool(true), false);
+        // The file holds whole samples (x, y, z of int16), as many as the JSON says, and they
+        // are the emulator's: after STOP, exactly what it sent.
+        const qint64 bytes = QFileInfo(out).size();
+        QVERIFY2(bytes > 0 && bytes % 6 == 0, qPrintable(QString::number(bytes)));
+        const auto written = read_mems_raw(out, MemsSampleFormat::int16le);
+        QVERIFY2(written.ok(), written ? "" : written.error().message.c_str());
+        QCOMPARE(static_cast<double>(written->sample_count()), number(j, "samples"));
+        QVERIFY(written->sample_count() >= 2 * 6000);
+        QVERIFY(written->sample_count() < 30 * 6660);
+        QVERIFY(bench.emulator_out.wait_for(QStringLiteral("stop"), 10000));
+        QVERIFY(written->samples == bench.sent());
     }
 
     void missing_port_is_an_error() {

@@ -1,11 +1,12 @@
 // The key independent check of the project: a whole calibration on the simulated rig, measured
 // with the simulated instruments and evaluated with the engine, against the sensor the simulator
 // was configured with (METHOD.md §7 steps 1-3). Four planes are characterised with the
-// vibrometer along x', y', z'; eight positions on them are recorded (DAQ and MEMS on two threads
-// after the amplitude loop); the engine turns the plane phasors, a_ref and the MEMS phasors into
-// S with its GUM uncertainty. The simulator made the MEMS samples by rotating the table-frame
-// acceleration sample by sample; the engine works with phasors and its correction formulas: the
-// two share no code.
+// vibrometer along x', y', z'; eight positions on them are recorded (DAQ and MEMS on their
+// instrument threads after the amplitude loop, session::settle_level and record_point); the
+// engine's record analyses (analyse_plane_axis, analyse_position) and its calibration model turn
+// the records into S with its GUM uncertainty — the code the sequencer runs. The simulator made
+// the MEMS samples by rotating the table-frame acceleration sample by sample; the engine works
+// with phasors and its correction formulas: the two share no code.
 //  - With the lab's usual budget (certificate 0.3 %, tilt ±0.1°, ω ±0.5°, the paper's spurious
 //    uncertainties) and a rig with certificate and tilt errors, S lies within U of the truth.
 //  - With an error-free rig and a budget of only what the records say (fits, quantisation, the
@@ -16,8 +17,8 @@
 #include "sim_bench.hpp"
 
 #include <triaxcal/engine/calibration.hpp>
-#include <triaxcal/engine/quality.hpp>
-#include <triaxcal/engine/signals.hpp>
+#include <triaxcal/engine/measurement.hpp>
+#include <triaxcal/session/acquisition.hpp>
 
 #include <QTest>
 
@@ -56,7 +57,11 @@ std::optional<Run> measure(const sim::SimConfig& config, double f, bool ldv_unce
     for (const char* id : {"P00", "P35", "P55", "P90"}) {
         const sim::PlaneModel& p = *sim::find_plane(config, id);
         const auto r = characterise_plane(b, id, p.tilt_deg, f);
-        if (!r || r->overload) {
+        if (!r || r->overload || r->rejection) {
+            qWarning("plane %s at %g Hz: %s", id, f,
+                     !r             ? "not measured"
+                     : r->rejection ? r->rejection->c_str()
+                                    : "overload");
             return std::nullopt;
         }
         engine::PlaneAtFrequency plane;
@@ -80,30 +85,34 @@ std::optional<Run> measure(const sim::SimConfig& config, double f, bool ldv_unce
             return std::nullopt;
         }
         b.rig.wait(0.2);
-        const SimultaneousRecord rec = record_both(b, 2.0);
-        if (!rec.daq || !rec.mems || !rec.mems->complete()) {
+        const auto rec = session::record_point(*b.hosts, 2.0, true, {});
+        if (!rec || !rec->mems || !rec->mems->complete()) {
+            qWarning("%s ω=%g at %g Hz: %s", pos.plane, pos.rotation, f,
+                     !rec ? rec.error().message.c_str() : "MEMS record not whole");
             return std::nullopt;
         }
-        const auto ref = read_reference(b, *rec.daq, f);
-        const auto thd =
-            engine::analyse_distortion(rec.daq->channels[0], rec.daq->sample_rate_hz, f);
-        const MemsAxes ax = split_axes(*rec.mems);
-        const auto ph = engine::mems_axis_phasors(ax.x, ax.y, ax.z, rec.mems->settings.odr_hz, f);
-        if (!ref || !thd || !ph) {
+        const auto ref = reference_record(b, rec->daq, f);
+        if (!ref) {
             return std::nullopt;
         }
-        engine::PositionMeasurement m;
-        m.plane_id = pos.plane;
-        m.rotation_deg = pos.rotation;
-        m.a_ref_rms = std::abs(ref->a_ref);
-        m.u_a_ref_fit_rel = ref->u_rel; // relative: the same for peak and RMS
-        m.thd_ref_percent = thd->thd_percent;
-        m.outputs_rms = ph->outputs_rms;
-        m.u_outputs_fit = ph->u_outputs_rms;
-        m.u_phase_fit_rad = ph->u_phase_rad;
-        const double q = engine::quantisation_u_rms(ax.x.size());
-        m.u_quantisation = Eigen::Vector3d::Constant(q);
-        run.point.positions.push_back(m);
+        const MemsAxes ax = split_axes(*rec->mems);
+        engine::MemsAxesRecord mems;
+        mems.x = ax.x;
+        mems.y = ax.y;
+        mems.z = ax.z;
+        mems.odr_nominal_hz = rec->mems->settings.odr_hz;
+        mems.full_scale_lsb = 32768.0;
+        mems.missing_samples = rec->mems->missing_samples();
+        engine::PositionSpec spec;
+        spec.plane_id = pos.plane;
+        spec.rotation_deg = pos.rotation;
+        const auto a = engine::analyse_position(*ref, mems, f, spec);
+        if (!a || a->rejection) {
+            qWarning("%s ω=%g at %g Hz: %s", pos.plane, pos.rotation, f,
+                     !a ? a.error().message.c_str() : a->rejection->c_str());
+            return std::nullopt;
+        }
+        run.point.positions.push_back(a->measurement);
     }
     run.truth = b.rig.mems_sensitivity_at(f);
     return run;

@@ -340,7 +340,8 @@ void TestSimPhysics::full_scale_clips() {
 void TestSimPhysics::reference_channel_and_certificate() {
     Bench b = Bench::make(sim::default_sim_config(13));
     const sim::SimConfig& c = b.rig.config();
-    for (double f : {5.0, 80.0, 1000.0, 3000.0}) {
+    // Up to 3150 Hz, the default plan's last frequency and the certificate's last row.
+    for (double f : {5.0, 80.0, 1000.0, 3000.0, 3150.0}) {
         QVERIFY(set_level(b, f, 10.0));
         b.rig.wait(0.2);
         const auto rec = b.daq->acquire(1.0, {});

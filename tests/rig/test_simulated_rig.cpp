@@ -7,6 +7,7 @@
 #include "sim_bench.hpp"
 
 #include <triaxcal/engine/quality.hpp>
+#include <triaxcal/session/acquisition.hpp>
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -64,6 +65,7 @@ private slots:
     void json_errors_name_the_field();
     void invalid_configuration_is_refused();
     void same_seed_same_records();
+    void restart_forgets_the_history();
     void concurrent_records_share_the_time_axis();
     void exciter_limits();
     void amplitude_settles_after_a_change();
@@ -148,6 +150,29 @@ void TestSimulatedRig::same_seed_same_records() {
     QCOMPARE(a.rig.now(), b.rig.now());
 }
 
+// After restart(key) the records depend on the key and the commands that follow only: a bench
+// with a history and a fresh one record the same bytes; another key gives other noise.
+void TestSimulatedRig::restart_forgets_the_history() {
+    Bench a = Bench::make(sim::default_sim_config(4));
+    Bench b = Bench::make(sim::default_sim_config(4));
+    Bench c = Bench::make(sim::default_sim_config(4));
+    run_session(a);
+    a.exciter->set_frequency(80.0);
+    a.rig.wait(3.0);
+    a.rig.restart(5);
+    b.rig.restart(5);
+    c.rig.restart(6);
+    const Session sa = run_session(a);
+    const Session sb = run_session(b);
+    const Session sc = run_session(c);
+    QCOMPARE(sa.daq.channels, sb.daq.channels);
+    QCOMPARE(sa.mems.samples, sb.mems.samples);
+    QVERIFY(sa.daq.channels != sc.daq.channels);
+    QVERIFY(sa.mems.samples != sc.mems.samples);
+    QCOMPARE(a.rig.now(), b.rig.now());
+    QVERIFY(a.rig.now() >= 6 * 120.0); // the clock moved on to the key's time
+}
+
 // A DAQ record and a MEMS record started on two threads after the same command cover the same
 // world time, whatever the threads' timing: the result equals the sequential one, and both
 // records start at the command's time.
@@ -165,11 +190,13 @@ void TestSimulatedRig::concurrent_records_share_the_time_axis() {
         const double t0 = par.rig.now();
         const auto d = seq.daq->acquire(1.0, {});
         const auto m = seq.board->record(1.0, {});
-        const SimultaneousRecord both = record_both(par, 1.0);
-        QVERIFY(d && m && both.daq && both.mems);
-        QCOMPARE(both.daq->channels, d->channels);
-        QCOMPARE(both.mems->samples, m->samples);
-        QCOMPARE(both.mems->frames.front().tick_us, m->frames.front().tick_us);
+        // DAQ and MEMS on their own instrument threads at once, as the sequencer records.
+        const auto both = session::record_point(*par.hosts, 1.0, true, {});
+        QVERIFY2(both, both ? "" : both.error().message.c_str());
+        QVERIFY(d && m && both->mems);
+        QCOMPARE(both->daq.channels, d->channels);
+        QCOMPARE(both->mems->samples, m->samples);
+        QCOMPARE(both->mems->frames.front().tick_us, m->frames.front().tick_us);
         // The board's first sample is the sensor's first at or after the command's time t0:
         // its tick is t0 in board microseconds plus less than one sample period.
         const double odr = par.rig.mems_odr_true_hz();
@@ -177,7 +204,7 @@ void TestSimulatedRig::concurrent_records_share_the_time_axis() {
         const double t0_ticks = t0 * 1e6 * (1.0 + mm.mcu_clock_ppm * 1e-6);
         const std::uint32_t t0_tick = static_cast<std::uint32_t>(
             static_cast<std::uint64_t>(std::floor(t0_ticks)) + mm.tick_offset_us);
-        const std::uint32_t after = both.mems->frames.front().tick_us - t0_tick;
+        const std::uint32_t after = both->mems->frames.front().tick_us - t0_tick;
         QVERIFY2(after <= static_cast<std::uint32_t>(1e6 / odr + 1.0),
                  qPrintable(QString("first sample %1 µs after the command").arg(after)));
         QVERIFY(par.rig.now() >= t0 + 1.0 - 32.0 / odr);
@@ -188,11 +215,14 @@ void TestSimulatedRig::exciter_limits() {
     Bench b = Bench::make(sim::default_sim_config(1));
     const rig::ExciterLimits lim = b.exciter->limits();
     QCOMPARE(lim.min_frequency_hz, 5.0);
-    QCOMPARE(lim.max_frequency_hz, 3000.0);
+    // Above the default plan's last frequency, 3150 Hz (session::default_calibration_plan).
+    QCOMPARE(lim.max_frequency_hz, 3200.0);
     auto r = b.exciter->set_frequency(4.0);
     QVERIFY(!r);
-    QVERIFY(r.error().message.find("5-3000 Hz") != std::string::npos);
-    QVERIFY(!b.exciter->set_frequency(3100.0));
+    QVERIFY(r.error().message.find("5-3200 Hz") != std::string::npos);
+    QVERIFY(b.exciter->set_frequency(3150.0));
+    QVERIFY(!b.exciter->set_frequency(3300.0));
+    QCOMPARE(b.exciter->state().frequency_hz, 3150.0);
     QVERIFY(!b.exciter->set_drive(lim.max_drive * 1.1));
     QVERIFY(b.exciter->set_frequency(5.0));
     // 1.5 V at 5 Hz: about 30 m/s², 86 mm of stroke: refused, naming the stroke.
@@ -431,8 +461,8 @@ void TestSimulatedRig::amplitude_that_will_not_settle() {
         const auto rec = b.daq->acquire(1.0, {});
         QVERIFY(rec);
         const auto r = read_reference(b, *rec, f);
-        QVERIFY(r);
-        const double a = std::abs(r->a_ref);
+        QVERIFY2(r, r ? "" : r.error().message.c_str());
+        const double a = r->a_ref_rms;
         within += std::abs(a / 10.0 - 1.0) <= 0.02 ? 1 : 0;
         const auto v = engine::amplitude_variation_percent(rec->channels[0], 50000.0, f, 8);
         QVERIFY(v);

@@ -23,4 +23,13 @@ std::size_t MemsRecord::missing_samples() const {
     return n;
 }
 
+std::optional<std::size_t> DaqRecord::channel_index(DaqChannelRole role) const {
+    for (std::size_t c = 0; c < roles.size(); ++c) {
+        if (roles[c] == role) {
+            return c;
+        }
+    }
+    return std::nullopt;
+}
+
 } // namespace triaxcal::rig

@@ -50,7 +50,8 @@ Result<SerialBoardSettings> serial_settings(const QJsonObject& options, const QS
 
 } // namespace
 
-Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString& source) {
+Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString& source,
+                                         RigFactories factories) {
     std::unique_ptr<Rig> rig(new Rig());
     rig->config_ = config;
     if (config.fixture.driver != "simulated" &&
@@ -113,7 +114,9 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
     {
         const BackendConfig& b = config.mems_board;
         std::function<Made<MemsBoard>()> make;
-        if (b.driver == "txb-serial") {
+        if (factories.mems_board) {
+            make = [sim, f = std::move(factories.mems_board)] { return f(sim); };
+        } else if (b.driver == "txb-serial") {
             auto settings = serial_settings(b.options, source);
             if (!settings) {
                 return settings.error();
@@ -150,6 +153,12 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
         rig->fixture_ = std::move(h).value();
     }
     return rig;
+}
+
+void Rig::begin_point(std::uint64_t ordinal) {
+    if (simulation_) {
+        simulation_->restart(ordinal);
+    }
 }
 
 void Rig::request_stop_all() {

@@ -97,7 +97,7 @@ private:
 class SimDaq final : public Daq {
 public:
     explicit SimDaq(std::shared_ptr<World> world)
-        : world_(std::move(world)), cursor_(world_->add_cursor()), noise_(world_->stream_seed()) {}
+        : world_(std::move(world)), cursor_(world_->add_cursor()), noise_(*world_) {}
 
     std::string identity() const override { return world_->config().daq.identity; }
     DaqCapabilities capabilities() const override {
@@ -169,7 +169,7 @@ public:
             }
             const std::size_t m = std::min(chunk, available - done);
             generate_daq(world_->config(), segs, settings, start + static_cast<double>(done) / rate,
-                         m, noise_, out);
+                         m, noise_.get(), out);
             done += m;
         }
         world_->end(cursor_, start + static_cast<double>(done) / rate);
@@ -189,7 +189,7 @@ public:
 private:
     std::shared_ptr<World> world_;
     int cursor_;
-    engine::Rng noise_;
+    NoiseStream noise_;
 };
 
 // --------------------------------------------------------------------------------- vibrometer

@@ -49,8 +49,8 @@ std::optional<double> at_or_above(std::vector<double> list, double wanted) {
 class SimMemsBoard final : public MemsBoard {
 public:
     explicit SimMemsBoard(std::shared_ptr<World> world)
-        : world_(std::move(world)), cursor_(world_->add_cursor()), noise_(world_->stream_seed()),
-          frame_faults_(world_->stream_seed()) {}
+        : world_(std::move(world)), cursor_(world_->add_cursor()), noise_(*world_),
+          frame_faults_(*world_) {}
 
     Result<MemsIdentity> identity() override {
         if (auto gone = disconnected(); !gone) {
@@ -108,8 +108,8 @@ private:
 
     std::shared_ptr<World> world_;
     int cursor_;
-    engine::Rng noise_;
-    engine::Rng frame_faults_;
+    NoiseStream noise_;
+    NoiseStream frame_faults_;
 };
 
 Result<MemsRecord> SimMemsBoard::record(double seconds, std::stop_token stop) {
@@ -179,7 +179,7 @@ Result<MemsRecord> SimMemsBoard::record(double seconds, std::stop_token stop) {
         const double t_first = sample_time(grid, k0);
         const std::vector<Segment> segs =
             world_->segments(t_first - sensor.warmup_s(grid), sample_time(grid, k0 + frames * F));
-        sensor.generate(segs, grid, k0, static_cast<std::size_t>(frames * F), noise_, xyz);
+        sensor.generate(segs, grid, k0, static_cast<std::size_t>(frames * F), noise_.get(), xyz);
     }
     world_->end(cursor_, t_end);
 
@@ -193,8 +193,8 @@ Result<MemsRecord> SimMemsBoard::record(double seconds, std::stop_token stop) {
     for (std::int64_t f = 0; f < frames; ++f) {
         // Two draws per frame whatever the outcome, so the faults of a frame never depend on
         // the ones before it.
-        const bool dropped = frame_faults_.uniform() < faults.frame_drop_probability;
-        const bool corrupt = frame_faults_.uniform() < faults.frame_corrupt_probability;
+        const bool dropped = frame_faults_.get().uniform() < faults.frame_drop_probability;
+        const bool corrupt = frame_faults_.get().uniform() < faults.frame_corrupt_probability;
         if (dropped || corrupt) {
             rec.crc_errors += (!dropped && corrupt) ? 1 : 0;
             ++lost;
@@ -224,8 +224,18 @@ Result<MemsRecord> SimMemsBoard::record(double seconds, std::stop_token stop) {
 class SimMemsStream final : public MemsSampleStream {
 public:
     explicit SimMemsStream(std::shared_ptr<World> world)
-        : world_(std::move(world)), noise_(world_->stream_seed()), sensor_(world_->config().mems) {
+        : world_(std::move(world)), noise_(*world_), sensor_(world_->config().mems),
+          cursor_(world_->add_cursor()) {
         sync(true);
+    }
+
+    /// Like an acquisition of the simulated instruments: it begins at the later of this
+    /// stream's previous end and the last command, and a command issued while it streams lands
+    /// after what was sent.
+    void start() override {
+        const double t = world_->begin(cursor_, 0.0);
+        sync(true);
+        k_ = first_sample_at(grid_, t);
     }
 
     MemsStreamInfo info() const override {
@@ -243,8 +253,9 @@ public:
         }
         const double t_a = sample_time(grid_, k_) - sensor_.warmup_s(grid_);
         const double t_b = sample_time(grid_, k_ + static_cast<std::int64_t>(n));
-        sensor_.generate(world_->segments(t_a, t_b), grid_, k_, n, noise_, xyz);
+        sensor_.generate(world_->segments(t_a, t_b), grid_, k_, n, noise_.get(), xyz);
         k_ += static_cast<std::int64_t>(n);
+        world_->end(cursor_, t_b);
     }
 
     std::uint64_t next_tick_us() const override {
@@ -267,10 +278,11 @@ private:
     }
 
     std::shared_ptr<World> world_;
-    engine::Rng noise_;
+    NoiseStream noise_;
     MemsGenerator sensor_;
     MemsGrid grid_;
     std::int64_t k_ = 0;
+    int cursor_ = 0;
 };
 
 } // namespace

@@ -46,6 +46,10 @@ double SimulatedRig::now() const {
     return world_->now();
 }
 
+void SimulatedRig::restart(std::uint64_t key) {
+    world_->restart(key);
+}
+
 void SimulatedRig::wait(double seconds, std::stop_token stop) {
     world_->wait(seconds, stop);
 }

@@ -217,6 +217,7 @@ void TxbBoardEmulator::handle_line(const std::string& line, double now_s) {
             return;
         }
         reply("OK");
+        stream_->start();
         streaming_ = true;
         start_s_ = now_s;
         session_frames_ = 0;

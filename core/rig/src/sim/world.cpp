@@ -135,9 +135,44 @@ int World::add_cursor() {
     return static_cast<int>(cursors_.size()) - 1;
 }
 
-std::uint64_t World::stream_seed() {
+std::uint64_t World::add_stream() {
     std::lock_guard lock(mutex_);
-    return mix_seed(config_.seed, streams_++);
+    return streams_++;
+}
+
+std::uint64_t World::generation() const {
+    std::lock_guard lock(mutex_);
+    return generation_;
+}
+
+std::uint64_t World::stream_seed(std::uint64_t stream) const {
+    std::lock_guard lock(mutex_);
+    // Before any restart: the seeds streams have always had.
+    const std::uint64_t base =
+        generation_ == 0 ? config_.seed : mix_seed(config_.seed ^ 0x5EED5EED5EED5EEDull, restart_key_);
+    return mix_seed(base, stream);
+}
+
+double World::restart_time(std::uint64_t key) {
+    return restart_spacing_s * static_cast<double>(key + 1);
+}
+
+void World::restart(std::uint64_t key) {
+    std::lock_guard lock(mutex_);
+    double t = now_locked();
+    if (!config_.realtime) {
+        t = std::max(t, restart_time(key));
+        for (double& c : cursors_) {
+            c = t;
+        }
+    }
+    last_command_ = t;
+    state_.exciter.enabled = false;
+    state_.exciter.drive = 0.0;
+    timeline_.push_back(make_segment(config_, state_, nullptr, t));
+    mems_.epoch_s = t + config_.mems.sample_offset_s;
+    ++generation_;
+    restart_key_ = key;
 }
 
 double World::begin(int cursor, double duration) {

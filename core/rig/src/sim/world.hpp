@@ -71,9 +71,25 @@ public:
 
     // ------------------------------------------------------------------------------ clock
     double now() const;
-    /// A new instrument cursor (its acquisitions follow one another) and a noise seed.
+    /// A new instrument cursor (its acquisitions follow one another).
     int add_cursor();
-    std::uint64_t stream_seed();
+    /// A new noise stream (see NoiseStream): its number.
+    std::uint64_t add_stream();
+    /// The restart count and the seed of stream `stream` since the last restart.
+    std::uint64_t generation() const;
+    std::uint64_t stream_seed(std::uint64_t stream) const;
+
+    /// Starts a stretch of world history that depends only on `key`, the world's state
+    /// (mounting, aim, ranges, faults) and the commands that follow, not on what came before:
+    /// the exciter is switched off (frequency kept), the oscillator phase and the envelope start
+    /// from zero, the MEMS sample grid restarts, every noise stream is reseeded from (seed, key),
+    /// and in virtual time the clock moves on to restart_time(key) (when that is not in the
+    /// past; otherwise to now, and the history is no longer a function of the key alone).
+    /// Real time cannot jump: the clock keeps running, the rest applies.
+    void restart(std::uint64_t key);
+    /// restart_spacing_s · (key + 1): far enough apart for any point's records.
+    static double restart_time(std::uint64_t key);
+    static constexpr double restart_spacing_s = 120.0;
     /// Start of an acquisition of `duration` by `cursor` (virtual time: the later of the
     /// cursor and the last command; the stretch is reserved at once). end() records where it
     /// really ended (earlier when stopped or stalled).
@@ -114,9 +130,35 @@ private:
     std::vector<double> cursors_;
     double last_command_ = 0.0;
     std::uint64_t streams_ = 0;
+    std::uint64_t generation_ = 0;
+    std::uint64_t restart_key_ = 0;
 
     mutable std::mutex sleep_mutex_;
     mutable std::condition_variable_any sleep_cv_;
+};
+
+/// An instrument's noise generator, reseeded when the world restarts (World::restart) from the
+/// restart's key and the stream's number, so records after a restart do not depend on how many
+/// random numbers were drawn before it. Use from the instrument's own thread.
+class NoiseStream {
+public:
+    explicit NoiseStream(World& world)
+        : world_(&world), stream_(world.add_stream()), generation_(world.generation()),
+          rng_(world.stream_seed(stream_)) {}
+    engine::Rng& get() {
+        const std::uint64_t g = world_->generation();
+        if (g != generation_) {
+            generation_ = g;
+            rng_ = engine::Rng(world_->stream_seed(stream_));
+        }
+        return rng_;
+    }
+
+private:
+    World* world_;
+    std::uint64_t stream_;
+    std::uint64_t generation_;
+    engine::Rng rng_;
 };
 
 /// Builds the segment for `state` starting at t, continuing the phase and envelope of `prev`.

@@ -89,6 +89,10 @@ struct DaqRecord {
     std::vector<std::vector<double>> channels; ///< channels[c][n], volts
     std::vector<bool> overload;                ///< per channel: a sample reached the range
     bool cancelled = false;                    ///< stopped early; channels hold what was taken
+
+    /// The first channel with that role (e.g. the reference accelerometer's), or nothing when
+    /// the DAQ has none: which channel is which is configuration, never a fixed index.
+    std::optional<std::size_t> channel_index(DaqChannelRole role) const;
 };
 
 class Daq {

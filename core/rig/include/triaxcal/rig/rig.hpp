@@ -8,16 +8,26 @@
 #include <triaxcal/rig/rig_config.hpp>
 #include <triaxcal/rig/sim/simulated_rig.hpp>
 
+#include <functional>
 #include <memory>
 
 namespace triaxcal::rig {
+
+/// Instruments a caller makes instead of the configured driver (tests and tools). The MEMS
+/// board gets the simulated world (null when nothing is simulated): e.g. the TXB/1 driver
+/// talking to the board emulator in virtual time, the simulated sensor as its signal, so the
+/// serial driver runs a whole calibration on the simulated rig.
+struct RigFactories {
+    std::function<Result<std::unique_ptr<MemsBoard>>(std::shared_ptr<sim::SimulatedRig>)> mems_board;
+};
 
 class Rig {
 public:
     /// Builds every instrument. An error names the instrument kind, its driver and what failed
     /// (e.g. a serial port that does not exist), so the user knows which setting to fix.
     static Result<std::unique_ptr<Rig>> create(const RigConfig& config,
-                                               const QString& source = QStringLiteral("rig configuration"));
+                                               const QString& source = QStringLiteral("rig configuration"),
+                                               RigFactories factories = {});
 
     InstrumentHost<Exciter>& exciter() { return *exciter_; }
     InstrumentHost<Daq>& daq() { return *daq_; }
@@ -30,6 +40,11 @@ public:
     std::shared_ptr<sim::SimulatedRig> simulation() const { return simulation_; }
     const RigConfig& config() const { return config_; }
 
+    /// Called by the sequencer before each point with the point's ordinal in the session (an
+    /// increasing number): on a simulated bench it restarts the world's history from the key
+    /// (sim::SimulatedRig::restart), so a resumed session records bit for bit what an
+    /// uninterrupted one would have; on real hardware it does nothing.
+    void begin_point(std::uint64_t ordinal);
     /// Stops every running and queued instrument job (abort).
     void request_stop_all();
 

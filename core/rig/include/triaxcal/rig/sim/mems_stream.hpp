@@ -23,6 +23,10 @@ public:
     virtual MemsStreamInfo info() const = 0;
     /// Appends the next n samples (3·n values x, y, z, int16 LSB, clipped at full scale).
     virtual void next(std::size_t n, std::vector<std::int16_t>& xyz) = 0;
+    /// The host sent START: what is sent from now on is sampled from now on. A stream of the
+    /// simulated rig moves on to the world's present (where a DAQ record started after the same
+    /// command begins); a stand-in signal may simply continue.
+    virtual void start() {}
     /// Board time of the next sample, in microseconds of the board's own clock (wraps at 2^32
     /// when cast to uint32 for a frame tick).
     virtual std::uint64_t next_tick_us() const = 0;

@@ -26,7 +26,7 @@ namespace triaxcal::rig::sim {
 /// into the plane's x', y'.
 struct ExciterModel {
     std::string identity = "TriaxCal simulated exciter (air-bearing shaker, SIM-AB1)";
-    ExciterLimits limits{5.0, 3000.0, 2.5, 50.0, 0.05};
+    ExciterLimits limits{5.0, 3200.0, 2.5, 50.0, 0.05}; ///< 3.2 kHz: above the plan's 3150 Hz
     double gain_ms2_per_v = 20.0; ///< mid-band armature acceleration per drive volt (RMS/RMS)
     double suspension_hz = 2.0;   ///< 2nd-order high-pass of the suspension
     double suspension_q = 0.7;

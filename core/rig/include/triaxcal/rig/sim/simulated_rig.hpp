@@ -70,6 +70,16 @@ public:
     /// sleeps (returning early on `stop`).
     void wait(double seconds, std::stop_token stop = {});
 
+    /// Makes what follows depend on `key` alone (and the mounting, aim, ranges and faults in
+    /// force, and the commands that follow), not on what came before: the exciter is switched
+    /// off, its oscillator and the MEMS sample grid restart, every instrument's noise is
+    /// reseeded from (seed, key) and the virtual clock moves on to a time fixed by the key. The
+    /// sequencer calls it (through Rig::begin_point) before each point with the point's ordinal,
+    /// so a session resumed on a new rig records what an uninterrupted one would have. Keys
+    /// must increase (a key whose time has passed keeps the clock, and the records then depend
+    /// on the history again).
+    void restart(std::uint64_t key);
+
     SimFaults faults() const;
     void set_faults(const SimFaults& faults); ///< from now on
 

@@ -102,6 +102,10 @@ public:
     /// count from the next START again.
     void replug();
 
+    /// New faults from now on (e.g. none, once a test has seen the board vanish). Call it from
+    /// the thread that uses the emulator, or while nothing does.
+    void set_faults(TxbFaults faults) { options_.faults = std::move(faults); }
+
     const TxbEmulatorLog& log() const { return log_; }
     MemsStreamInfo info() const { return info_; }
 
