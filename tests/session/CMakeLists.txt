@@ -1,2 +1,10 @@
 triaxcal_add_test(NAME test_plan SOURCES test_plan.cpp LIBS triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_acquisition SOURCES test_acquisition.cpp LIBS triaxcal_session LABELS unit)
+triaxcal_add_test(NAME test_sequencer SOURCES test_sequencer.cpp LIBS triaxcal_session LABELS integration TIMEOUT 900)
+# Evaluation side (issue 4): run directory import, session evaluation, the result file.
+triaxcal_add_test(NAME test_run_import SOURCES test_run_import.cpp synthetic_run.hpp
+    LIBS triaxcal_session LABELS unit)
+triaxcal_add_test(NAME test_evaluation SOURCES test_evaluation.cpp sim_run.hpp synthetic_run.hpp
+    LIBS triaxcal_session LABELS unit)
+triaxcal_add_test(NAME test_result_json SOURCES test_result_json.cpp synthetic_run.hpp
+    LIBS triaxcal_session LABELS unit)

@@ -18,10 +18,8 @@ namespace {
 std::string num(double v) { return QString::number(v, 'g', 4).toStdString(); }
 
 Result<std::size_t> channel_of(const rig::DaqRecord& r, rig::DaqChannelRole role, const char* what) {
-    for (std::size_t c = 0; c < r.roles.size(); ++c) {
-        if (r.roles[c] == role) {
-            return c;
-        }
+    if (const auto c = r.channel_index(role)) {
+        return *c;
     }
     return make_error(std::string("the DAQ has no ") + what +
                       " channel; assign one in Settings → Rig");
