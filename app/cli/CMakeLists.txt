@@ -5,8 +5,11 @@ add_executable(triaxcal-cli
     command_fit.cpp
     command_correct.cpp
     command_mems.cpp
+    command_demo.cpp
+    command_analyze.cpp
+    command_db.cpp
 )
-target_link_libraries(triaxcal-cli PRIVATE triaxcal_rig triaxcal_engine Qt6::Core)
+target_link_libraries(triaxcal-cli PRIVATE triaxcal_session triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core)
 target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")
 triaxcal_warnings(triaxcal-cli)
 install(TARGETS triaxcal-cli RUNTIME DESTINATION bin)

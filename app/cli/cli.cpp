@@ -1,7 +1,9 @@
 #include "cli.hpp"
 
 #include <QCoreApplication>
+#include <QDir>
 #include <QJsonDocument>
+#include <QStandardPaths>
 
 #include <cmath>
 
@@ -48,6 +50,19 @@ std::optional<double> number_option(const QCommandLineParser& parser, const QStr
         return std::nullopt;
     }
     return v;
+}
+
+QString database_path(const Context& context) {
+    if (!context.db_path.isEmpty()) {
+        return context.db_path;
+    }
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+           QStringLiteral("/triaxcal.sqlite");
+}
+
+Result<store::Database> open_database(const Context& context) {
+    const QString path = database_path(context);
+    return store::Database::open(path);
 }
 
 } // namespace triaxcal::cli

@@ -2,6 +2,9 @@
 // --json, --db), exit codes of FORMATS.md §1, and option parsing helpers.
 #pragma once
 
+#include <triaxcal/engine/result.hpp>
+#include <triaxcal/store/database.hpp>
+
 #include <QCommandLineParser>
 #include <QJsonObject>
 #include <QString>
@@ -43,8 +46,17 @@ std::optional<int> parse_command_line(Context& context, QCommandLineParser& pars
 std::optional<double> number_option(const QCommandLineParser& parser, const QString& name,
                                     QString& error);
 
+/// The database named by --db, or the per-user default (QStandardPaths::AppDataLocation
+/// /triaxcal.sqlite), created on first use with its folder.
+Result<store::Database> open_database(const Context& context);
+/// The path open_database() opens.
+QString database_path(const Context& context);
+
 int run_fit(Context& context);
 int run_correct(Context& context);
 int run_mems(Context& context);
+int run_demo(Context& context);
+int run_analyze(Context& context);
+int run_db(Context& context);
 
 } // namespace triaxcal::cli

@@ -22,6 +22,11 @@ constexpr CommandEntry commands[] = {
      triaxcal::cli::run_correct},
     {"mems", "record a MEMS board over its serial protocol TXB/1 to a raw file",
      triaxcal::cli::run_mems},
+    {"demo", "a complete calibration on the simulated rig (resumes an interrupted one)",
+     triaxcal::cli::run_demo},
+    {"analyze", "evaluate a recorded run directory into a result file",
+     triaxcal::cli::run_analyze},
+    {"db", "database integrity check, online backup, audit trail", triaxcal::cli::run_db},
 };
 
 void print_usage(QTextStream& stream) {

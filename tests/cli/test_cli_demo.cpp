@@ -1,0 +1,264 @@
+// `triaxcal-cli demo` end to end (issue 4's must-shows): the demo's sensitivities against the
+// simulator's ground truth within their expanded uncertainties at every frequency, and the
+// imeko2020 model's larger errors where the planes' spurious motion exceeds 1 %; crash safety:
+// SIGKILLed at 20 seeded random moments and resumed each time, the final result equals an
+// uninterrupted run's, no point is duplicated and `db check` passes; and `--export-run` writes
+// a run directory whose `analyze` (into another database) reproduces the demo's result.
+//
+// The ground truth comes from the simulator's own model of the sensor
+// (SimulatedRig::mems_sensitivity_at), not from anything the engine computes.
+#include <triaxcal/rig/sim/simulated_rig.hpp>
+#include <triaxcal/session/demo.hpp>
+#include <triaxcal/store/database.hpp>
+#include <triaxcal/store/planes.hpp>
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+#include <random>
+
+using namespace triaxcal;
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QByteArray out;
+    QByteArray err;
+};
+
+Run cli(const QStringList& args, int timeout_ms = 900'000) {
+    QProcess p;
+    p.start(QStringLiteral(TRIAXCAL_CLI), args);
+    p.waitForFinished(timeout_ms);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+            p.readAllStandardError()};
+}
+
+QJsonObject read_json(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        return {};
+    }
+    return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+Eigen::Matrix3d matrix(const QJsonValue& v) {
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r) {
+        for (int c = 0; c < 3; ++c) {
+            m(r, c) = v.toArray()[r].toArray()[c].toDouble();
+        }
+    }
+    return m;
+}
+
+/// The simulated sensor's true S at f (the demo's bench: same seed, same range).
+Eigen::Matrix3d truth(std::uint64_t seed, double f) {
+    auto sim = rig::sim::SimulatedRig::create(rig::sim::default_sim_config(seed));
+    return sim ? sim->mems_sensitivity_at(f) : Eigen::Matrix3d::Zero();
+}
+
+/// The largest |x'|, |y'| spurious amplitude (relative) of any plane at f, from the database.
+double max_spurious(store::Database& db, double f) {
+    double worst = 0.0;
+    auto planes = store::list_planes(db);
+    for (const auto& p : planes ? *planes : std::vector<store::Plane>{}) {
+        auto ch = store::current_plane_characterisation(db, p.id);
+        if (!ch || !*ch) {
+            continue;
+        }
+        auto at = engine::interpolate_plane((*ch)->characterisation, f);
+        if (at) {
+            worst = std::max({worst, std::abs(at->phasors.x), std::abs(at->phasors.y)});
+        }
+    }
+    return worst;
+}
+
+/// The result without what names this database's rows or session (ids, uuid).
+QJsonObject comparable(QJsonObject result) {
+    result.remove(QStringLiteral("session"));
+    QJsonArray positions;
+    for (const QJsonValue& v : result.value(QStringLiteral("positions")).toArray()) {
+        QJsonObject o = v.toObject();
+        o.remove(QStringLiteral("point_id"));
+        positions.append(o);
+    }
+    result.insert(QStringLiteral("positions"), positions);
+    QJsonArray rejected;
+    for (const QJsonValue& v : result.value(QStringLiteral("rejected")).toArray()) {
+        QJsonObject o = v.toObject();
+        o.remove(QStringLiteral("point_id"));
+        rejected.append(o);
+    }
+    result.insert(QStringLiteral("rejected"), rejected);
+    return result;
+}
+
+} // namespace
+
+class TestCliDemo : public QObject {
+    Q_OBJECT
+
+private slots:
+    void agrees_with_the_ground_truth_and_imeko2020_does_worse() {
+        QTemporaryDir dir;
+        const QString db = dir.filePath(QStringLiteral("lab.sqlite"));
+        const std::uint64_t seed = 1;
+        Run rotation = cli({QStringLiteral("--db"), db, QStringLiteral("demo"), QStringLiteral("--out"),
+                            dir.filePath(QStringLiteral("rotation"))});
+        QVERIFY2(rotation.code == 0, rotation.err.right(2000).constData());
+        Run imeko = cli({QStringLiteral("--db"), db, QStringLiteral("demo"), QStringLiteral("--out"),
+                         dir.filePath(QStringLiteral("imeko")), QStringLiteral("--model"),
+                         QStringLiteral("imeko2020")});
+        QVERIFY2(imeko.code == 0, imeko.err.right(2000).constData());
+
+        const QJsonObject r = read_json(dir.filePath(QStringLiteral("rotation/result.json")));
+        const QJsonObject m = read_json(dir.filePath(QStringLiteral("imeko/result.json")));
+        QCOMPARE(r.value(QStringLiteral("format")).toString(), QStringLiteral("triaxcal-result/1"));
+        QCOMPARE(m.value(QStringLiteral("model")).toString(), QStringLiteral("imeko2020"));
+        const QJsonArray rf = r.value(QStringLiteral("frequencies")).toArray();
+        const QJsonArray mf = m.value(QStringLiteral("frequencies")).toArray();
+        QCOMPARE(rf.size(), 29); // 5 Hz to 3150 Hz in 1/3 octaves, every one evaluated
+        QCOMPARE(mf.size(), rf.size());
+
+        auto opened = store::Database::open(db);
+        QVERIFY(opened);
+        double worst_ratio = 0.0;
+        int spurious_frequencies = 0;
+        for (qsizetype i = 0; i < rf.size(); ++i) {
+            const QJsonObject fr = rf[i].toObject();
+            const double f = fr.value(QStringLiteral("frequency_hz")).toDouble();
+            const Eigen::Matrix3d T = truth(seed, f);
+            const Eigen::Matrix3d S = matrix(fr.value(QStringLiteral("S")));
+            const Eigen::Matrix3d U = matrix(fr.value(QStringLiteral("U_S")));
+            for (int a = 0; a < 3; ++a) {
+                for (int b = 0; b < 3; ++b) {
+                    const double err = std::abs(S(a, b) - T(a, b));
+                    worst_ratio = std::max(worst_ratio, err / U(a, b));
+                    QVERIFY2(err <= U(a, b),
+                             qPrintable(QStringLiteral("%1 Hz, S(%2,%3): |error| %4 > U %5")
+                                            .arg(f).arg(a).arg(b).arg(err).arg(U(a, b))));
+                }
+            }
+            // imeko2020 on the same records: worse wherever a plane moves sideways by > 1 %.
+            if (max_spurious(*opened, f) > 0.01) {
+                ++spurious_frequencies;
+                const Eigen::Matrix3d Sm = matrix(mf[i].toObject().value(QStringLiteral("S")));
+                const double e_rot = (S - T).cwiseAbs().maxCoeff();
+                const double e_imeko = (Sm - T).cwiseAbs().maxCoeff();
+                QVERIFY2(e_imeko > e_rot,
+                         qPrintable(QStringLiteral("%1 Hz: imeko2020 error %2 not above rotation's %3")
+                                        .arg(f).arg(e_imeko).arg(e_rot)));
+            }
+        }
+        qInfo("largest |error|/U over 29 frequencies × 9 elements: %.2f; %d frequencies with "
+              "spurious motion above 1 %%", worst_ratio, spurious_frequencies);
+        QVERIFY(spurious_frequencies > 0); // the bench does have such frequencies
+    }
+
+    // The uninterrupted fast run both tests below compare with, and its exported run directory.
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        QElapsedTimer clock;
+        clock.start();
+        Run whole = cli(QStringList{QStringLiteral("--db"), dir_.filePath(QStringLiteral("a.sqlite"))} +
+                        fast_ +
+                        QStringList{QStringLiteral("--out"), dir_.filePath(QStringLiteral("a")),
+                                    QStringLiteral("--export-run"), dir_.filePath(QStringLiteral("a-run"))});
+        whole_ms_ = clock.elapsed();
+        QVERIFY2(whole.code == 0, whole.err.right(2000).constData());
+        whole_ = read_json(dir_.filePath(QStringLiteral("a/result.json")));
+        QVERIFY(!whole_.isEmpty());
+    }
+
+    // analyze of the exported run, into a database that has never seen the demo, gives the
+    // demo's result: the same records, judged and evaluated again, with the same seed.
+    void the_exported_run_analyzed_gives_the_same_result() {
+        QVERIFY(QFile::exists(dir_.filePath(QStringLiteral("a-run/run.json"))));
+        const QString out = dir_.filePath(QStringLiteral("analyzed.json"));
+        Run analyzed = cli({QStringLiteral("--db"), dir_.filePath(QStringLiteral("other.sqlite")),
+                            QStringLiteral("analyze"), dir_.filePath(QStringLiteral("a-run")),
+                            QStringLiteral("--out"), out, QStringLiteral("--seed"),
+                            QStringLiteral("11"), QStringLiteral("--trials"), QStringLiteral("10000")});
+        QVERIFY2(analyzed.code == 0, (analyzed.out + analyzed.err).right(3000).constData());
+        const QJsonObject a = comparable(whole_);
+        const QJsonObject b = comparable(read_json(out));
+        for (const QString& key : a.keys()) {
+            QVERIFY2(a.value(key) == b.value(key),
+                     qPrintable(QStringLiteral("analyze of the export: %1 differs:\n%2\n%3")
+                                    .arg(key, QString::fromUtf8(QJsonDocument(QJsonObject{{key, a.value(key)}}).toJson()).left(1500),
+                                         QString::fromUtf8(QJsonDocument(QJsonObject{{key, b.value(key)}}).toJson()).left(1500))));
+        }
+        QCOMPARE(b.keys(), a.keys());
+    }
+
+    void killed_twenty_times_resumes_to_the_same_result() {
+        const QTemporaryDir& dir = dir_;
+        const QStringList& fast = fast_;
+        const qint64 whole_ms = whole_ms_;
+        const QString db = dir.filePath(QStringLiteral("b.sqlite"));
+        const QStringList args = QStringList{QStringLiteral("--db"), db} + fast +
+                                 QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("b"))};
+        // Moments up to a third of the whole run: the resumed runs have less left to do, and
+        // one that finishes first loses its result.json, so the next run takes the completed
+        // session up again (and may be killed while evaluating it).
+        std::mt19937 rng(20261213);
+        std::uniform_int_distribution<qint64> moment(20, std::max<qint64>(60, whole_ms / 3));
+        int killed = 0;
+        int finished = 0;
+        while (killed < 20 && finished < 20) {
+            QProcess p;
+            p.start(QStringLiteral(TRIAXCAL_CLI), args);
+            QVERIFY(p.waitForStarted());
+            if (!p.waitForFinished(static_cast<int>(moment(rng)))) {
+                ::kill(static_cast<pid_t>(p.processId()), SIGKILL);
+                p.waitForFinished();
+                ++killed;
+            } else {
+                QCOMPARE(p.exitCode(), 0);
+                ++finished;
+                QFile::remove(dir.filePath(QStringLiteral("b/result.json")));
+            }
+        }
+        QCOMPARE(killed, 20);
+        QFile::remove(dir.filePath(QStringLiteral("b/result.json")));
+        Run last = cli(args);
+        QVERIFY2(last.code == 0, last.err.right(2000).constData());
+
+        const QJsonObject& a = whole_;
+        const QJsonObject b = read_json(dir.filePath(QStringLiteral("b/result.json")));
+        QVERIFY(!a.isEmpty() && !b.isEmpty());
+        QCOMPARE(b.value(QStringLiteral("positions")).toArray().size(), 40); // none twice
+        const QJsonObject ca = comparable(a);
+        const QJsonObject cb = comparable(b);
+        for (const QString& key : ca.keys()) {
+            QVERIFY2(ca.value(key) == cb.value(key), qPrintable(QStringLiteral("result.json: %1 differs").arg(key)));
+        }
+        QCOMPARE(cb.keys(), ca.keys());
+
+        Run check = cli({QStringLiteral("--db"), db, QStringLiteral("--json"), QStringLiteral("db"),
+                         QStringLiteral("check")});
+        QVERIFY2(check.code == 0, (check.out + check.err).right(3000).constData());
+        QVERIFY(QJsonDocument::fromJson(check.out).object().value(QStringLiteral("ok")).toBool());
+    }
+
+private:
+    QTemporaryDir dir_;
+    const QStringList fast_{QStringLiteral("demo"), QStringLiteral("--fast"), QStringLiteral("--seed"),
+                            QStringLiteral("11")};
+    qint64 whole_ms_ = 0;
+    QJsonObject whole_;
+};
+
+QTEST_GUILESS_MAIN(TestCliDemo)
+#include "test_cli_demo.moc"
