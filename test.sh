@@ -27,7 +27,7 @@ ctest --preset fuzz -j "$jobs"
 
 echo "== Release build and benchmarks (throughput only; nothing is asserted on time)"
 cmake --preset release
-cmake --build --preset release -j "$jobs"
+cmake --build --preset release -j "$jobs" --target benchmarks
 for bench in build/release/tests/bench/triaxcal_bench_*; do
     [ -f "$bench" ] && [ -x "$bench" ] || continue
     echo "-- $(basename "$bench")"

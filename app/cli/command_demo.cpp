@@ -31,8 +31,9 @@ std::optional<int> demo_export(Context& context, store::Database& db, std::int64
                                const QString& dir) {
     const auto exported = session::export_run(db, session_id, dir);
     if (!exported) {
-        return fail(context, exit_work_failed,
-                    QStringLiteral("--export-run %1: %2").arg(dir, to_qstring(exported.error().message)));
+        return fail(
+            context, exit_work_failed,
+            QStringLiteral("--export-run %1: %2").arg(dir, to_qstring(exported.error().message)));
     }
     for (const std::string& skipped : exported->skipped) {
         context.err << "demo: --export-run: left out " << to_qstring(skipped) << Qt::endl;
@@ -89,8 +90,10 @@ int run_demo(Context& context) {
         QStringLiteral("A complete calibration on the simulated rig: characterise the planes, "
                        "sweep every position, evaluate; writes DIR/result.json. Run again with "
                        "the same database and --out, it resumes an interrupted session."));
-    parser.addOption({QStringLiteral("out"), QStringLiteral("Output folder."), QStringLiteral("DIR")});
-    parser.addOption({QStringLiteral("seed"), QStringLiteral("Seed of the simulated bench (default 1)."),
+    parser.addOption(
+        {QStringLiteral("out"), QStringLiteral("Output folder."), QStringLiteral("DIR")});
+    parser.addOption({QStringLiteral("seed"),
+                      QStringLiteral("Seed of the simulated bench (default 1)."),
                       QStringLiteral("N"), QStringLiteral("1")});
     parser.addOption({QStringLiteral("fast"),
                       QStringLiteral("Four frequencies (10, 80, 630, 2500 Hz) instead of the "
@@ -98,9 +101,10 @@ int run_demo(Context& context) {
     parser.addOption({QStringLiteral("model"),
                       QStringLiteral("Correction model: rotation (default) or imeko2020."),
                       QStringLiteral("MODEL"), QStringLiteral("rotation")});
-    parser.addOption({QStringLiteral("export-run"),
-                      QStringLiteral("Also write the recorded run as a run directory (FORMATS.md §2)."),
-                      QStringLiteral("RUN_DIR")});
+    parser.addOption(
+        {QStringLiteral("export-run"),
+         QStringLiteral("Also write the recorded run as a run directory (FORMATS.md §2)."),
+         QStringLiteral("RUN_DIR")});
     if (auto code = parse_command_line(context, parser)) {
         return *code;
     }
@@ -116,14 +120,17 @@ int run_demo(Context& context) {
                         .arg(parser.value(QStringLiteral("seed"))));
     }
     options.fast = parser.isSet(QStringLiteral("fast"));
-    auto model = engine::parse_correction_model(parser.value(QStringLiteral("model")).toStdString());
+    auto model =
+        engine::parse_correction_model(parser.value(QStringLiteral("model")).toStdString());
     if (!model) {
-        return fail(context, exit_bad_input, QStringLiteral("--model: ") + to_qstring(model.error().message));
+        return fail(context, exit_bad_input,
+                    QStringLiteral("--model: ") + to_qstring(model.error().message));
     }
     options.model = *model;
     const QString out_dir = QFileInfo(parser.value(QStringLiteral("out"))).absoluteFilePath();
     if (!QDir().mkpath(out_dir)) {
-        return fail(context, exit_bad_input, QStringLiteral("--out: cannot create the folder ") + out_dir);
+        return fail(context, exit_bad_input,
+                    QStringLiteral("--out: cannot create the folder ") + out_dir);
     }
     options.tag = out_dir.toStdString();
     // A completed session without its result (stopped while evaluating) is evaluated again;

@@ -26,3 +26,15 @@ endif()
 add_executable(triaxcal_bench_uncertainty bench_uncertainty.cpp)
 target_link_libraries(triaxcal_bench_uncertainty PRIVATE benchmark::benchmark triaxcal_engine)
 triaxcal_warnings(triaxcal_bench_uncertainty)
+
+# `analyze` per point (FORMATS.md §1): import, record analysis and quality gates, storage with
+# raw files and evaluation of a 24-record run directory, with 1, 10 and 100 runs already in the
+# database.
+add_executable(triaxcal_bench_analyze bench_analyze.cpp)
+target_link_libraries(triaxcal_bench_analyze PRIVATE benchmark::benchmark triaxcal_session)
+target_include_directories(triaxcal_bench_analyze PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../session)
+triaxcal_warnings(triaxcal_bench_analyze)
+
+# What test.sh builds in Release: the benchmark programs alone (the tests run in the asan build).
+add_custom_target(benchmarks DEPENDS triaxcal_bench_fit triaxcal_bench_sensitivity
+    triaxcal_bench_calibration triaxcal_bench_uncertainty triaxcal_bench_analyze)

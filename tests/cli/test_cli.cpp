@@ -1,8 +1,9 @@
 // triaxcal-cli end to end (FORMATS.md §1): `correct` and `fit` against the published examples of
 // tests/data/EXAMPLES.md, JSON shape, exit codes and error messages.
-#include <triaxcal/rig/signal_file.hpp>
-
+#include "cli_process.hpp"
 #include "near.hpp"
+
+#include <triaxcal/rig/signal_file.hpp>
 
 #include <QFile>
 #include <QJsonArray>
@@ -15,34 +16,11 @@
 #include <cmath>
 #include <numbers>
 
+using triaxcal::test::parse_json;
+using triaxcal::test::Run;
+using triaxcal::test::run_cli;
+
 namespace {
-
-struct Run {
-    int exit_code = -1;
-    QByteArray out;
-    QString err;
-};
-
-Run run_cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(TRIAXCAL_CLI), args);
-    if (!p.waitForFinished(60000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
-QJsonObject parse_json(const Run& run) {
-    QJsonParseError error{};
-    const auto doc = QJsonDocument::fromJson(run.out, &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        qWarning("not a JSON object: %s\nstderr: %s", run.out.constData(), qPrintable(run.err));
-        return {};
-    }
-    return doc.object();
-}
 
 // EXAMPLES.md, sine approximation: y = 2·sin(2π·100·t + 1) + 0.2, fs = 10 kHz, N = 10 000.
 std::vector<double> example_sine() {
@@ -75,13 +53,12 @@ private slots:
         QFETCH(double, ax);
         QFETCH(double, ay);
         QFETCH(double, az);
-        const Run run = run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"),
-                                 QStringLiteral("35"), QStringLiteral("--rotation"),
-                                 QStringLiteral("30"), QStringLiteral("--x"),
-                                 QStringLiteral("0.1,20"), QStringLiteral("--y"),
-                                 QStringLiteral("0.1,20"), QStringLiteral("--z"),
-                                 QStringLiteral("1.01,0"), QStringLiteral("--model"), model,
-                                 QStringLiteral("--json")});
+        const Run run =
+            run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"), QStringLiteral("35"),
+                     QStringLiteral("--rotation"), QStringLiteral("30"), QStringLiteral("--x"),
+                     QStringLiteral("0.1,20"), QStringLiteral("--y"), QStringLiteral("0.1,20"),
+                     QStringLiteral("--z"), QStringLiteral("1.01,0"), QStringLiteral("--model"),
+                     model, QStringLiteral("--json")});
         QCOMPARE(run.exit_code, 0);
         const QJsonObject o = parse_json(run);
         const QJsonArray magnitude = o.value(QStringLiteral("magnitude")).toArray();
@@ -100,9 +77,9 @@ private slots:
     }
 
     void correct_without_spurious_motion_is_eq_1_to_3() {
-        const Run run = run_cli({QStringLiteral("--json"), QStringLiteral("correct"),
-                                 QStringLiteral("--tilt"), QStringLiteral("55"),
-                                 QStringLiteral("--rotation"), QStringLiteral("45")});
+        const Run run =
+            run_cli({QStringLiteral("--json"), QStringLiteral("correct"), QStringLiteral("--tilt"),
+                     QStringLiteral("55"), QStringLiteral("--rotation"), QStringLiteral("45")});
         QCOMPARE(run.exit_code, 0);
         const QJsonArray m = parse_json(run).value(QStringLiteral("magnitude")).toArray();
         const double a = 55.0 * std::numbers::pi / 180.0;
@@ -113,12 +90,11 @@ private slots:
     }
 
     void correct_prints_readable_text_without_json() {
-        const Run run = run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"),
-                                 QStringLiteral("35"), QStringLiteral("--rotation"),
-                                 QStringLiteral("30"), QStringLiteral("--x"),
-                                 QStringLiteral("0.1,20"), QStringLiteral("--y"),
-                                 QStringLiteral("0.1,20"), QStringLiteral("--z"),
-                                 QStringLiteral("1.01,0")});
+        const Run run =
+            run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"), QStringLiteral("35"),
+                     QStringLiteral("--rotation"), QStringLiteral("30"), QStringLiteral("--x"),
+                     QStringLiteral("0.1,20"), QStringLiteral("--y"), QStringLiteral("0.1,20"),
+                     QStringLiteral("--z"), QStringLiteral("1.01,0")});
         QCOMPARE(run.exit_code, 0);
         const QString text = QString::fromUtf8(run.out);
         QVERIFY2(text.contains(QStringLiteral("|A| 0.390250")), qPrintable(text));
@@ -160,9 +136,9 @@ private slots:
             QVERIFY2(o.contains(QLatin1String(key)), key);
         }
 
-        const Run four = run_cli({QStringLiteral("fit"), path, QStringLiteral("--freq"),
-                                  QStringLiteral("100.2"), QStringLiteral("--four-param"),
-                                  QStringLiteral("--json")});
+        const Run four =
+            run_cli({QStringLiteral("fit"), path, QStringLiteral("--freq"), QStringLiteral("100.2"),
+                     QStringLiteral("--four-param"), QStringLiteral("--json")});
         QVERIFY2(four.exit_code == 0, qPrintable(four.err));
         TC_COMPARE_REL(parse_json(four).value(QStringLiteral("frequency_hz")).toDouble(), 100.0,
                        1e-9);
@@ -185,11 +161,11 @@ private slots:
         QTest::newRow("bad model")
             << QStringList{"correct", "--tilt", "1", "--rotation", "0", "--model", "eq8"}
             << "--model";
-        QTest::newRow("bad axes")
-            << QStringList{"correct", "--tilt", "1", "--rotation", "0", "--axes", "x,x,z"}
-            << "--axes";
-        QTest::newRow("missing file") << QStringList{"fit", "/nonexistent/a.wav"}
-                                      << "/nonexistent/a.wav: no such file";
+        QTest::newRow("bad axes") << QStringList{"correct", "--tilt", "1",    "--rotation",
+                                                 "0",       "--axes", "x,x,z"}
+                                  << "--axes";
+        QTest::newRow("missing file")
+            << QStringList{"fit", "/nonexistent/a.wav"} << "/nonexistent/a.wav: no such file";
         QTest::newRow("bad freq") << QStringList{"fit", "x.wav", "--freq", "abc"}
                                   << "--freq: expected a number";
         QTest::newRow("unknown option") << QStringList{"fit", "x.wav", "--bogus"} << "bogus";
@@ -205,24 +181,24 @@ private slots:
     void fit_of_a_missing_channel_names_the_file() {
         const QString path = dir_.filePath(QStringLiteral("one.wav"));
         QVERIFY(triaxcal::rig::write_wav_file(path, 10000.0, {example_sine()}).ok());
-        const Run run = run_cli({QStringLiteral("fit"), path, QStringLiteral("--channel"),
-                                 QStringLiteral("3"), QStringLiteral("--freq"),
-                                 QStringLiteral("100")});
+        const Run run =
+            run_cli({QStringLiteral("fit"), path, QStringLiteral("--channel"), QStringLiteral("3"),
+                     QStringLiteral("--freq"), QStringLiteral("100")});
         QCOMPARE(run.exit_code, 2);
         QVERIFY2(run.err.contains(QStringLiteral("has 1 channel")), qPrintable(run.err));
     }
 
     void db_option_is_accepted_before_and_after_the_command() {
         const QString db = dir_.filePath(QStringLiteral("t.sqlite"));
-        const Run before = run_cli({QStringLiteral("--db"), db, QStringLiteral("correct"),
-                                    QStringLiteral("--tilt"), QStringLiteral("0"),
-                                    QStringLiteral("--rotation"), QStringLiteral("0"),
-                                    QStringLiteral("--json")});
+        const Run before =
+            run_cli({QStringLiteral("--db"), db, QStringLiteral("correct"),
+                     QStringLiteral("--tilt"), QStringLiteral("0"), QStringLiteral("--rotation"),
+                     QStringLiteral("0"), QStringLiteral("--json")});
         QCOMPARE(before.exit_code, 0);
-        const Run after = run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"),
-                                   QStringLiteral("0"), QStringLiteral("--rotation"),
-                                   QStringLiteral("0"), QStringLiteral("--db"), db,
-                                   QStringLiteral("--json")});
+        const Run after =
+            run_cli({QStringLiteral("correct"), QStringLiteral("--tilt"), QStringLiteral("0"),
+                     QStringLiteral("--rotation"), QStringLiteral("0"), QStringLiteral("--db"), db,
+                     QStringLiteral("--json")});
         QCOMPARE(after.exit_code, 0);
         QCOMPARE(before.out, after.out);
     }

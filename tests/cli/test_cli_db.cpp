@@ -5,6 +5,8 @@
 // another SQLite connection. Checks exit codes, the JSON findings naming the damaged record, the
 // backup and its check, the audit listing against the actors and reasons the test wrote, and
 // that a missing --db is reported, not created.
+#include "cli_process.hpp"
+
 #include <triaxcal/store/audit.hpp>
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/devices.hpp>
@@ -35,34 +37,11 @@
 
 using namespace triaxcal;
 
+using triaxcal::test::parse_json;
+using triaxcal::test::Run;
+using triaxcal::test::run_cli;
+
 namespace {
-
-struct Run {
-    int exit_code = -1;
-    QByteArray out;
-    QString err;
-};
-
-Run run_cli(const QStringList& args) {
-    QProcess p;
-    p.start(QStringLiteral(TRIAXCAL_CLI), args);
-    if (!p.waitForFinished(120000)) {
-        p.kill();
-        p.waitForFinished();
-    }
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
-QJsonObject parse_json(const Run& run) {
-    QJsonParseError error{};
-    const auto doc = QJsonDocument::fromJson(run.out, &error);
-    if (error.error != QJsonParseError::NoError || !doc.isObject()) {
-        qWarning("not a JSON object: %s\nstderr: %s", run.out.constData(), qPrintable(run.err));
-        return {};
-    }
-    return doc.object();
-}
 
 QByteArray describe(const Run& run) {
     return "exit " + QByteArray::number(run.exit_code) + "\nstdout: " + run.out +

@@ -3,7 +3,8 @@
 // imeko2020 model's larger errors where the planes' spurious motion exceeds 1 %; crash safety:
 // SIGKILLed at 20 seeded random moments and resumed each time, the final result equals an
 // uninterrupted run's, no point is duplicated and `db check` passes; and `--export-run` writes
-// a run directory whose `analyze` (into another database) reproduces the demo's result.
+// a run directory whose `analyze` (into another database) reproduces the demo's result (to the
+// rounding of the plane tables' amplitude-and-phase text).
 //
 // The ground truth comes from the simulator's own model of the sensor
 // (SimulatedRig::mems_sensitivity_at), not from anything the engine computes.
@@ -22,6 +23,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
 #include <csignal>
 #include <random>
 
@@ -104,6 +106,65 @@ QJsonObject comparable(QJsonObject result) {
     return result;
 }
 
+/// a and b agree: the same keys, lengths, strings and flags, numbers within the tolerance of
+/// their field (relative 1e-9, ν_eff 1e-6; a budget line's contribution and share to 1e-8
+/// absolute, its sensitivity coefficient c not compared: c·u is the contribution). `why` names
+/// the first field that does not.
+bool agree(const QJsonValue& a, const QJsonValue& b, const QString& path, QString& why) {
+    const QString key = path.section(QLatin1Char('.'), -1).section(QLatin1Char('['), 0, 0);
+    if (a.isDouble() && b.isDouble()) {
+        const double x = a.toDouble(), y = b.toDouble();
+        if (key == QLatin1String("c")) {
+            return true;
+        }
+        const double tolerance =
+            key == QLatin1String("contribution") || key == QLatin1String("share") ? 1e-8
+            : key == QLatin1String("nu_eff") ? 1e-6 * std::abs(x)
+                                             : 1e-9 * std::abs(x);
+        if (std::abs(x - y) <= tolerance) {
+            return true;
+        }
+        why = QStringLiteral("%1: %2 against %3").arg(path).arg(x, 0, 'g', 17).arg(y, 0, 'g', 17);
+        return false;
+    }
+    if (a.type() != b.type()) {
+        why = path + QStringLiteral(": not the same kind of value");
+        return false;
+    }
+    if (a.isObject()) {
+        const QJsonObject oa = a.toObject(), ob = b.toObject();
+        if (oa.keys() != ob.keys()) {
+            why = path + QStringLiteral(": keys differ");
+            return false;
+        }
+        for (const QString& k : oa.keys()) {
+            if (!agree(oa.value(k), ob.value(k), path + QLatin1Char('.') + k, why)) {
+                return false;
+            }
+        }
+        return true;
+    }
+    if (a.isArray()) {
+        const QJsonArray aa = a.toArray(), ab = b.toArray();
+        if (aa.size() != ab.size()) {
+            why = path + QStringLiteral(": %1 against %2 entries").arg(aa.size()).arg(ab.size());
+            return false;
+        }
+        for (qsizetype i = 0; i < aa.size(); ++i) {
+            if (!agree(aa[i], ab[i], path + QStringLiteral("[%1]").arg(i), why)) {
+                return false;
+            }
+        }
+        return true;
+    }
+    if (a != b) {
+        why = path + QStringLiteral(": ") + a.toVariant().toString() + QStringLiteral(" against ") +
+              b.toVariant().toString();
+        return false;
+    }
+    return true;
+}
+
 } // namespace
 
 class TestCliDemo : public QObject {
@@ -114,12 +175,12 @@ private slots:
         QTemporaryDir dir;
         const QString db = dir.filePath(QStringLiteral("lab.sqlite"));
         const std::uint64_t seed = 1;
-        Run rotation = cli({QStringLiteral("--db"), db, QStringLiteral("demo"), QStringLiteral("--out"),
-                            dir.filePath(QStringLiteral("rotation"))});
+        Run rotation = cli({QStringLiteral("--db"), db, QStringLiteral("demo"),
+                            QStringLiteral("--out"), dir.filePath(QStringLiteral("rotation"))});
         QVERIFY2(rotation.code == 0, rotation.err.right(2000).constData());
-        Run imeko = cli({QStringLiteral("--db"), db, QStringLiteral("demo"), QStringLiteral("--out"),
-                         dir.filePath(QStringLiteral("imeko")), QStringLiteral("--model"),
-                         QStringLiteral("imeko2020")});
+        Run imeko = cli({QStringLiteral("--db"), db, QStringLiteral("demo"),
+                         QStringLiteral("--out"), dir.filePath(QStringLiteral("imeko")),
+                         QStringLiteral("--model"), QStringLiteral("imeko2020")});
         QVERIFY2(imeko.code == 0, imeko.err.right(2000).constData());
 
         const QJsonObject r = read_json(dir.filePath(QStringLiteral("rotation/result.json")));
@@ -147,7 +208,11 @@ private slots:
                     worst_ratio = std::max(worst_ratio, err / U(a, b));
                     QVERIFY2(err <= U(a, b),
                              qPrintable(QStringLiteral("%1 Hz, S(%2,%3): |error| %4 > U %5")
-                                            .arg(f).arg(a).arg(b).arg(err).arg(U(a, b))));
+                                            .arg(f)
+                                            .arg(a)
+                                            .arg(b)
+                                            .arg(err)
+                                            .arg(U(a, b))));
                 }
             }
             // imeko2020 on the same records: worse wherever a plane moves sideways by > 1 %.
@@ -156,13 +221,17 @@ private slots:
                 const Eigen::Matrix3d Sm = matrix(mf[i].toObject().value(QStringLiteral("S")));
                 const double e_rot = (S - T).cwiseAbs().maxCoeff();
                 const double e_imeko = (Sm - T).cwiseAbs().maxCoeff();
-                QVERIFY2(e_imeko > e_rot,
-                         qPrintable(QStringLiteral("%1 Hz: imeko2020 error %2 not above rotation's %3")
-                                        .arg(f).arg(e_imeko).arg(e_rot)));
+                QVERIFY2(
+                    e_imeko > e_rot,
+                    qPrintable(QStringLiteral("%1 Hz: imeko2020 error %2 not above rotation's %3")
+                                   .arg(f)
+                                   .arg(e_imeko)
+                                   .arg(e_rot)));
             }
         }
         qInfo("largest |error|/U over 29 frequencies × 9 elements: %.2f; %d frequencies with "
-              "spurious motion above 1 %%", worst_ratio, spurious_frequencies);
+              "spurious motion above 1 %%",
+              worst_ratio, spurious_frequencies);
         QVERIFY(spurious_frequencies > 0); // the bench does have such frequencies
     }
 
@@ -171,10 +240,10 @@ private slots:
         QVERIFY(dir_.isValid());
         QElapsedTimer clock;
         clock.start();
-        Run whole = cli(QStringList{QStringLiteral("--db"), dir_.filePath(QStringLiteral("a.sqlite"))} +
-                        fast_ +
-                        QStringList{QStringLiteral("--out"), dir_.filePath(QStringLiteral("a")),
-                                    QStringLiteral("--export-run"), dir_.filePath(QStringLiteral("a-run"))});
+        Run whole = cli(
+            QStringList{QStringLiteral("--db"), dir_.filePath(QStringLiteral("a.sqlite"))} + fast_ +
+            QStringList{QStringLiteral("--out"), dir_.filePath(QStringLiteral("a")),
+                        QStringLiteral("--export-run"), dir_.filePath(QStringLiteral("a-run"))});
         whole_ms_ = clock.elapsed();
         QVERIFY2(whole.code == 0, whole.err.right(2000).constData());
         whole_ = read_json(dir_.filePath(QStringLiteral("a/result.json")));
@@ -186,20 +255,21 @@ private slots:
     void the_exported_run_analyzed_gives_the_same_result() {
         QVERIFY(QFile::exists(dir_.filePath(QStringLiteral("a-run/run.json"))));
         const QString out = dir_.filePath(QStringLiteral("analyzed.json"));
-        Run analyzed = cli({QStringLiteral("--db"), dir_.filePath(QStringLiteral("other.sqlite")),
-                            QStringLiteral("analyze"), dir_.filePath(QStringLiteral("a-run")),
-                            QStringLiteral("--out"), out, QStringLiteral("--seed"),
-                            QStringLiteral("11"), QStringLiteral("--trials"), QStringLiteral("10000")});
+        Run analyzed =
+            cli({QStringLiteral("--db"), dir_.filePath(QStringLiteral("other.sqlite")),
+                 QStringLiteral("analyze"), dir_.filePath(QStringLiteral("a-run")),
+                 QStringLiteral("--out"), out, QStringLiteral("--seed"), QStringLiteral("11"),
+                 QStringLiteral("--trials"), QStringLiteral("10000")});
         QVERIFY2(analyzed.code == 0, (analyzed.out + analyzed.err).right(3000).constData());
-        const QJsonObject a = comparable(whole_);
-        const QJsonObject b = comparable(read_json(out));
-        for (const QString& key : a.keys()) {
-            QVERIFY2(a.value(key) == b.value(key),
-                     qPrintable(QStringLiteral("analyze of the export: %1 differs:\n%2\n%3")
-                                    .arg(key, QString::fromUtf8(QJsonDocument(QJsonObject{{key, a.value(key)}}).toJson()).left(1500),
-                                         QString::fromUtf8(QJsonDocument(QJsonObject{{key, b.value(key)}}).toJson()).left(1500))));
-        }
-        QCOMPARE(b.keys(), a.keys());
+        // The structure, every string and flag, the plane names and the record counts are the
+        // same; the numbers agree to rounding: the plane phasors stored as complex numbers are
+        // written to planes/*.csv as amplitude and phase (FORMATS.md §3), which gives them back
+        // to ~1e-15 relative. S then agrees to ~1e-13, U to ~1e-10 (GUM's numerical
+        // derivatives), far below any uncertainty.
+        QString why;
+        QVERIFY2(
+            agree(comparable(whole_), comparable(read_json(out)), QStringLiteral("result"), why),
+            qPrintable(QStringLiteral("analyze of the export: ") + why));
     }
 
     void killed_twenty_times_resumes_to_the_same_result() {
@@ -207,8 +277,9 @@ private slots:
         const QStringList& fast = fast_;
         const qint64 whole_ms = whole_ms_;
         const QString db = dir.filePath(QStringLiteral("b.sqlite"));
-        const QStringList args = QStringList{QStringLiteral("--db"), db} + fast +
-                                 QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("b"))};
+        const QStringList args =
+            QStringList{QStringLiteral("--db"), db} + fast +
+            QStringList{QStringLiteral("--out"), dir.filePath(QStringLiteral("b"))};
         // Moments up to a third of the whole run: the resumed runs have less left to do, and
         // one that finishes first loses its result.json, so the next run takes the completed
         // session up again (and may be killed while evaluating it).
@@ -242,7 +313,8 @@ private slots:
         const QJsonObject ca = comparable(a);
         const QJsonObject cb = comparable(b);
         for (const QString& key : ca.keys()) {
-            QVERIFY2(ca.value(key) == cb.value(key), qPrintable(QStringLiteral("result.json: %1 differs").arg(key)));
+            QVERIFY2(ca.value(key) == cb.value(key),
+                     qPrintable(QStringLiteral("result.json: %1 differs").arg(key)));
         }
         QCOMPARE(cb.keys(), ca.keys());
 
@@ -254,8 +326,8 @@ private slots:
 
 private:
     QTemporaryDir dir_;
-    const QStringList fast_{QStringLiteral("demo"), QStringLiteral("--fast"), QStringLiteral("--seed"),
-                            QStringLiteral("11")};
+    const QStringList fast_{QStringLiteral("demo"), QStringLiteral("--fast"),
+                            QStringLiteral("--seed"), QStringLiteral("11")};
     qint64 whole_ms_ = 0;
     QJsonObject whole_;
 };

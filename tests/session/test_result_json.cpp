@@ -87,9 +87,9 @@ private slots:
         const QJsonArray fr = json_.value("frequencies").toArray();
         QCOMPARE(fr.size(), 2);
         const QJsonObject f0 = fr[0].toObject();
-        for (const char* key : {"frequency_hz", "S", "u_S", "U_S", "k", "coverage_probability",
-                                "transverse_percent", "max_transverse_percent", "mc",
-                                "positions_used", "condition_number", "budget"}) {
+        for (const char* key :
+             {"frequency_hz", "S", "u_S", "U_S", "k", "coverage_probability", "transverse_percent",
+              "max_transverse_percent", "mc", "positions_used", "condition_number", "budget"}) {
             QVERIFY2(f0.contains(QLatin1String(key)), key);
         }
         QCOMPARE(f0.value("S").toArray().size(), 3);
@@ -115,7 +115,7 @@ private slots:
             const session::ResultFrequency& r = doc->frequencies[i];
             const store::FrequencyResult& s = evaluation_->frequencies[i].stored;
             QCOMPARE(r.frequency_hz, s.frequency_hz);
-            QVERIFY(r.S == s.S);     // exact, not approximately
+            QVERIFY(r.S == s.S); // exact, not approximately
             QVERIFY(r.u_S == s.u_S);
             QVERIFY(r.U_S == s.U_S);
             QVERIFY(r.mc_u_S.has_value());
@@ -125,7 +125,8 @@ private slots:
         }
         QCOMPARE(doc->positions.size(), evaluation_->points.size() * 1); // one per accepted point
         for (std::size_t i = 0; i < doc->positions.size(); ++i) {
-            const QJsonObject p = json_.value("positions").toArray()[static_cast<qsizetype>(i)].toObject();
+            const QJsonObject p =
+                json_.value("positions").toArray()[static_cast<qsizetype>(i)].toObject();
             QCOMPARE(doc->positions[i].a_ref_rms, p.value("a_ref_rms").toDouble());
             QCOMPARE(doc->positions[i].outputs_rms(0),
                      p.value("outputs_rms").toArray()[0].toDouble());
@@ -142,11 +143,11 @@ private slots:
         QTest::newRow("U_S element a string")
             << QStringList{"frequencies", "1", "U_S", "1", "0"} << QJsonValue("0.3")
             << QStringLiteral("frequencies[1].U_S[1][0]");
-        QTest::newRow("S row missing") << QStringList{"frequencies", "0", "S"}
-                                       << QJsonValue(QJsonArray{QJsonArray{1, 2, 3}})
-                                       << QStringLiteral("frequencies[0].S");
-        QTest::newRow("model unknown") << QStringList{"model"} << QJsonValue("linear")
-                                       << QStringLiteral("model");
+        QTest::newRow("S row missing")
+            << QStringList{"frequencies", "0", "S"} << QJsonValue(QJsonArray{QJsonArray{1, 2, 3}})
+            << QStringLiteral("frequencies[0].S");
+        QTest::newRow("model unknown")
+            << QStringList{"model"} << QJsonValue("linear") << QStringLiteral("model");
         QTest::newRow("position A not a pair")
             << QStringList{"positions", "3", "A", "0"} << QJsonValue(1.5)
             << QStringLiteral("positions[3].A[0]");

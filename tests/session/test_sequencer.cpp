@@ -75,8 +75,12 @@ std::optional<SerialBench> serial_bench(const store::Database& db) {
         -> Result<std::unique_ptr<rig::MemsBoard>> {
         std::shared_ptr<rig::MemsBoard> sensor = sim->make_mems_board();
         rig::sim::TxbEmulatorOptions options;
-        options.set_range = [sensor](double g) { return sensor->set_range(g); };
-        options.set_odr = [sensor](double hz) { return sensor->set_odr(hz); };
+        options.set_range = [sensor](double g) {
+            return sensor->set_range(g);
+        };
+        options.set_odr = [sensor](double hz) {
+            return sensor->set_odr(hz);
+        };
         *made = std::make_shared<rig::sim::TxbBoardEmulator>(sim->open_mems_stream(), options);
         return rig::make_serial_mems_board(std::make_unique<rig::sim::EmulatedTransport>(*made));
     };
@@ -126,8 +130,8 @@ private slots:
                      pause_at < 0 ? session::RunOutcome::completed : session::RunOutcome::paused);
             auto state = store::get_session(*b.db, *session);
             QVERIFY(state);
-            QCOMPARE(state->state, pause_at < 0 ? store::SessionState::completed
-                                                : store::SessionState::paused);
+            QCOMPARE(state->state,
+                     pause_at < 0 ? store::SessionState::completed : store::SessionState::paused);
         }
 
         const auto pa = points_of(*a.db, whole->session_id);
@@ -168,11 +172,14 @@ private slots:
                 sim->set_faults(f);
             }
         });
-        hooks.message = [&](const std::string& m) { messages.push_back(m); };
+        hooks.message = [&](const std::string& m) {
+            messages.push_back(m);
+        };
         auto run = session::run_demo(*d.db, fast_demo(), hooks, control, bench->get());
         QVERIFY2(run, run ? "" : run.error().message.c_str());
         QCOMPARE(run->report.outcome, session::RunOutcome::paused);
-        QVERIFY2(run->report.reason.find("MEMS board") != std::string::npos, run->report.reason.c_str());
+        QVERIFY2(run->report.reason.find("MEMS board") != std::string::npos,
+                 run->report.reason.c_str());
         QVERIFY(run->report.reason.find("reconnect") != std::string::npos);
         auto s = store::get_session(*d.db, run->session_id);
         QVERIFY(s);
@@ -219,7 +226,9 @@ private slots:
                 bench_b->board->set_faults(faults);
             }
         });
-        hooks.message = [&](const std::string& m) { messages.push_back(m); };
+        hooks.message = [&](const std::string& m) {
+            messages.push_back(m);
+        };
         auto run = session::run_demo(*b.db, fast_demo(), hooks, control, bench_b->rig.get());
         QVERIFY2(run, run ? "" : run.error().message.c_str());
         QCOMPARE(run->report.outcome, session::RunOutcome::paused);
@@ -256,7 +265,8 @@ private slots:
             if (pb[i].mems_raw->sha256 != pa[i].mems_raw->sha256) {
                 ++differing;
                 QCOMPARE(i, std::size_t{9});
-                const auto d = (pb[i].measurement.outputs_rms - pa[i].measurement.outputs_rms).eval();
+                const auto d =
+                    (pb[i].measurement.outputs_rms - pa[i].measurement.outputs_rms).eval();
                 QVERIFY2(d.cwiseAbs().maxCoeff() <=
                              1e-6 * pa[i].measurement.outputs_rms.cwiseAbs().maxCoeff(),
                          "the re-measured point differs by more than the clock's rounding");

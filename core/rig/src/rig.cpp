@@ -1,7 +1,6 @@
 // Building a bench from its configuration: the driver of each kind, on its own thread.
-#include <triaxcal/rig/rig.hpp>
-
 #include <triaxcal/rig/manual_instruments.hpp>
+#include <triaxcal/rig/rig.hpp>
 #include <triaxcal/rig/serial_mems_board.hpp>
 
 namespace triaxcal::rig {
@@ -14,14 +13,16 @@ std::string prefix(InstrumentKind kind, const BackendConfig& b) {
     return std::string(to_string(kind)) + " (driver \"" + b.driver + "\"): ";
 }
 
-template <class T> Made<T> from(std::unique_ptr<T> p) { return Made<T>(std::move(p)); }
+template <class T> Made<T> from(std::unique_ptr<T> p) {
+    return Made<T>(std::move(p));
+}
 
 template <class T>
-Result<std::unique_ptr<InstrumentHost<T>>>
-host(InstrumentKind kind, const BackendConfig& b, const QString& source,
-     std::function<Made<T>()> make) {
-    auto h = std::make_unique<InstrumentHost<T>>(QString::fromStdString(std::string(to_string(kind))),
-                                                 std::move(make));
+Result<std::unique_ptr<InstrumentHost<T>>> host(InstrumentKind kind, const BackendConfig& b,
+                                                const QString& source,
+                                                std::function<Made<T>()> make) {
+    auto h = std::make_unique<InstrumentHost<T>>(
+        QString::fromStdString(std::string(to_string(kind))), std::move(make));
     if (!h->ok()) {
         return make_error(source.toStdString() + ": " + prefix(kind, b) + h->error().message);
     }
@@ -77,7 +78,8 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
     // The fixed order keeps the simulation's per-instrument noise streams reproducible.
     {
         const BackendConfig& b = config.exciter;
-        auto h = host<Exciter>(InstrumentKind::exciter, b, source, [sim] { return from(sim->make_exciter()); });
+        auto h = host<Exciter>(InstrumentKind::exciter, b, source,
+                               [sim] { return from(sim->make_exciter()); });
         if (!h) {
             return h.error();
         }
@@ -103,7 +105,9 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
                 return Made<Vibrometer>(std::move(v).value());
             };
         } else {
-            make = [sim] { return from(sim->make_vibrometer()); };
+            make = [sim] {
+                return from(sim->make_vibrometer());
+            };
         }
         auto h = host<Vibrometer>(InstrumentKind::vibrometer, b, source, std::move(make));
         if (!h) {
@@ -115,7 +119,9 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
         const BackendConfig& b = config.mems_board;
         std::function<Made<MemsBoard>()> make;
         if (factories.mems_board) {
-            make = [sim, f = std::move(factories.mems_board)] { return f(sim); };
+            make = [sim, f = std::move(factories.mems_board)] {
+                return f(sim);
+            };
         } else if (b.driver == "txb-serial") {
             auto settings = serial_settings(b.options, source);
             if (!settings) {
@@ -130,7 +136,9 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
                 return Made<MemsBoard>(std::move(board));
             };
         } else {
-            make = [sim] { return from(sim->make_mems_board()); };
+            make = [sim] {
+                return from(sim->make_mems_board());
+            };
         }
         auto h = host<MemsBoard>(InstrumentKind::mems_board, b, source, std::move(make));
         if (!h) {
@@ -142,9 +150,13 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
         const BackendConfig& b = config.fixture;
         std::function<Made<Fixture>()> make;
         if (b.driver == "manual") {
-            make = [] { return Made<Fixture>(std::make_unique<ManualFixture>()); };
+            make = [] {
+                return Made<Fixture>(std::make_unique<ManualFixture>());
+            };
         } else {
-            make = [sim] { return from(sim->make_fixture()); };
+            make = [sim] {
+                return from(sim->make_fixture());
+            };
         }
         auto h = host<Fixture>(InstrumentKind::fixture, b, source, std::move(make));
         if (!h) {

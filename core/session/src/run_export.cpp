@@ -1,11 +1,11 @@
 // Exporting a stored session as a run directory (run_export.hpp).
-#include <triaxcal/session/run_export.hpp>
-
 #include "json_numbers.hpp"
 
 #include <triaxcal/engine/frames.hpp>
 #include <triaxcal/rig/run_directory.hpp>
 #include <triaxcal/session/point_record.hpp>
+#include <triaxcal/session/run_export.hpp>
+#include <triaxcal/session/sequencer.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
@@ -51,25 +51,6 @@ struct RecordSettings {
 std::string describe(const RecordSettings& s) {
     return "DAQ " + number(s.sample_rate_hz) + " Hz, ODR " + number(s.odr_hz) + " Hz, " +
            number(s.lsb_per_g) + " LSB/g, ±" + number(s.range_g) + " g";
-}
-
-rig::ReferenceTable reference_table(const store::ReferenceSensor& sensor,
-                                    const store::ReferenceCalibration& c) {
-    rig::ReferenceTable t;
-    t.model = sensor.model;
-    t.serial = sensor.serial;
-    t.calibrated = QDate::fromString(QString::fromStdString(c.calibrated_on), Qt::ISODate);
-    t.due = QDate::fromString(QString::fromStdString(c.due_on), Qt::ISODate);
-    for (const store::ReferenceCalibrationPoint& p : c.points) {
-        t.points.push_back({p.frequency_hz, p.sensitivity_v_per_ms2, p.phase_deg, p.U_rel_percent, p.k});
-    }
-    if (!c.certificate_number.empty()) {
-        t.other_keys["certificate"] = c.certificate_number;
-    }
-    if (!c.calibrated_by.empty()) {
-        t.other_keys["calibrated_by"] = c.calibrated_by;
-    }
-    return t;
 }
 
 } // namespace
@@ -121,9 +102,10 @@ Result<ExportResult> export_run(store::Database& db, std::int64_t session_id, co
     std::string settings_from;
     for (const store::Point& p : *points) {
         const store::Position& pos = *position_of.at(p.position_id);
-        const std::string label = "point " + std::to_string(p.id) + " (" + pos.plane_code + " ω=" +
-                                  number(pos.rotation_deg) + "° at " + number(p.frequency_hz) +
-                                  " Hz, attempt " + std::to_string(p.attempt) + ")";
+        const std::string label = "point " + std::to_string(p.id) + " (" + pos.plane_code +
+                                  " ω=" + number(pos.rotation_deg) + "° at " +
+                                  number(p.frequency_hz) + " Hz, attempt " +
+                                  std::to_string(p.attempt) + ")";
         if (!p.reference_raw || !p.mems_raw) {
             out.skipped.push_back(label + ": it has no raw records");
             continue;
@@ -145,11 +127,10 @@ Result<ExportResult> export_run(store::Database& db, std::int64_t session_id, co
         const auto [known, fresh] =
             characterisation_of.emplace(pos.plane_code, *pos.characterisation_id);
         if (!fresh && known->second != *pos.characterisation_id) {
-            return make_error(where + ": plane " + pos.plane_code +
-                              " is used with two characterisations (" +
-                              std::to_string(known->second) + " and " +
-                              std::to_string(*pos.characterisation_id) +
-                              "); a run directory holds one table per plane");
+            return make_error(
+                where + ": plane " + pos.plane_code + " is used with two characterisations (" +
+                std::to_string(known->second) + " and " + std::to_string(*pos.characterisation_id) +
+                "); a run directory holds one table per plane");
         }
         auto records = load_point_signals(db, p);
         if (!records) {
@@ -162,8 +143,8 @@ Result<ExportResult> export_run(store::Database& db, std::int64_t session_id, co
                                   "overload, which a run directory cannot state");
             continue;
         }
-        const RecordSettings s{records->sample_rate_hz, records->odr_nominal_hz,
-                               records->lsb_per_g, records->range_g};
+        const RecordSettings s{records->sample_rate_hz, records->odr_nominal_hz, records->lsb_per_g,
+                               records->range_g};
         if (!settings) {
             settings = s;
             settings_from = label;
@@ -184,8 +165,8 @@ Result<ExportResult> export_run(store::Database& db, std::int64_t session_id, co
         rp.mems.file = base + ".bin";
         rp.mems.format = records->mems_format;
         m.points.push_back(rp);
-        contents.points.push_back({{std::move(records->reference_volts)},
-                                   std::move(records->mems_samples)});
+        contents.points.push_back(
+            {{std::move(records->reference_volts)}, std::move(records->mems_samples)});
         ++out.points_written;
     }
     if (!settings) {
@@ -211,13 +192,13 @@ Result<ExportResult> export_run(store::Database& db, std::int64_t session_id, co
         table.plane = record->characterisation;
         table.plane.id = pos.plane_code;
         table.plane.tilt_deg = pos.tilt_deg;
-        const QDate measured =
-            QDate::fromString(QString::fromStdString(record->measured_at.substr(0, 10)), Qt::ISODate);
+        const QDate measured = QDate::fromString(
+            QString::fromStdString(record->measured_at.substr(0, 10)), Qt::ISODate);
         if (measured.isValid()) {
             table.measured = measured;
         }
-        m.planes.push_back({pos.plane_code, pos.tilt_deg,
-                            "planes/" + file_safe(pos.plane_code) + ".csv"});
+        m.planes.push_back(
+            {pos.plane_code, pos.tilt_deg, "planes/" + file_safe(pos.plane_code) + ".csv"});
         contents.planes.push_back(std::move(table));
     }
     if (auto written = rig::write_run_directory(dir, contents); !written) {

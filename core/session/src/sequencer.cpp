@@ -1,11 +1,10 @@
 // The calibration sequencer (sequencer.hpp): the calibration session's loop. The plane
 // characterisation is in characterisation.cpp.
-#include <triaxcal/session/sequencer.hpp>
-
 #include "sequencer_common.hpp"
 
 #include <triaxcal/engine/frames.hpp>
 #include <triaxcal/session/acquisition.hpp>
+#include <triaxcal/session/sequencer.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
@@ -25,13 +24,21 @@ rig::ReferenceTable reference_table(const store::ReferenceSensor& sensor,
     rig::ReferenceTable t;
     t.model = sensor.model;
     t.serial = sensor.serial;
-    t.calibrated = QDate::fromString(QString::fromStdString(calibration.calibrated_on), Qt::ISODate);
+    t.calibrated =
+        QDate::fromString(QString::fromStdString(calibration.calibrated_on), Qt::ISODate);
     t.due = QDate::fromString(QString::fromStdString(calibration.due_on), Qt::ISODate);
     for (const auto& p : calibration.points) {
-        t.points.push_back({p.frequency_hz, p.sensitivity_v_per_ms2, p.phase_deg, p.U_rel_percent, p.k});
+        t.points.push_back(
+            {p.frequency_hz, p.sensitivity_v_per_ms2, p.phase_deg, p.U_rel_percent, p.k});
     }
     std::sort(t.points.begin(), t.points.end(),
               [](const auto& a, const auto& b) { return a.frequency_hz < b.frequency_hz; });
+    if (!calibration.certificate_number.empty()) {
+        t.other_keys["certificate"] = calibration.certificate_number;
+    }
+    if (!calibration.calibrated_by.empty()) {
+        t.other_keys["calibrated_by"] = calibration.calibrated_by;
+    }
     return t;
 }
 
@@ -61,7 +68,9 @@ Result<ReferenceAtFrequency> reference_at(const rig::ReferenceTable& table, doub
     return ReferenceAtFrequency{p->sensitivity_v_per_ms2, p->phase_deg};
 }
 
-std::string hz(double f) { return QString::number(f, 'g', 6).toStdString() + " Hz"; }
+std::string hz(double f) {
+    return QString::number(f, 'g', 6).toStdString() + " Hz";
+}
 
 void report(const SequencerHooks& hooks, const std::string& line) {
     if (hooks.message) {
@@ -160,8 +169,9 @@ Result<bool> check_session_can_run(store::Database& db, std::int64_t session_id,
         return positions.error();
     }
     for (const auto& pos : *positions) {
-        const std::string where = "position " + pos.plane_code + " at ω = " +
-                                  QString::number(pos.rotation_deg).toStdString() + "°";
+        const std::string where = "position " + pos.plane_code +
+                                  " at ω = " + QString::number(pos.rotation_deg).toStdString() +
+                                  "°";
         if (!pos.characterisation_id) {
             return make_error(where + ": plane " + pos.plane_code +
                               " has no characterisation: characterise the plane first");
@@ -171,16 +181,19 @@ Result<bool> check_session_can_run(store::Database& db, std::int64_t session_id,
             return ch.error();
         }
         if (ch->status != store::RecordStatus::valid) {
-            return make_error(where + ": the characterisation of plane " + pos.plane_code +
-                              " of " + ch->measured_at + " was withdrawn: characterise the "
+            return make_error(where + ": the characterisation of plane " + pos.plane_code + " of " +
+                              ch->measured_at +
+                              " was withdrawn: characterise the "
                               "plane again");
         }
         const auto& pts = ch->characterisation.points;
-        const auto [lo, hi] = std::minmax_element(
-            pts.begin(), pts.end(),
-            [](const auto& a, const auto& b) { return a.frequency_hz < b.frequency_hz; });
+        const auto [lo, hi] =
+            std::minmax_element(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+                return a.frequency_hz < b.frequency_hz;
+            });
         for (double f : session->frequencies_hz) {
-            if (pts.empty() || f < lo->frequency_hz * (1 - 1e-9) || f > hi->frequency_hz * (1 + 1e-9)) {
+            if (pts.empty() || f < lo->frequency_hz * (1 - 1e-9) ||
+                f > hi->frequency_hz * (1 + 1e-9)) {
                 return make_error(where + ": the characterisation of plane " + pos.plane_code +
                                   " (" + ch->measured_at + ") does not cover " + hz(f) +
                                   ": characterise the plane over every planned frequency");
@@ -254,9 +267,9 @@ Result<RunReport> run_calibration(rig::Rig& rig, store::Database& db, const stor
 
     // The MEMS board as the device says: its range and ODR. A board that is not there pauses
     // the session (connect it and resume).
-    auto board = rig.mems_board().call(
-        [range = device->range_g, odr = device->odr_hz](rig::MemsBoard& b,
-                                                        std::stop_token) -> Result<rig::MemsSettings> {
+    auto board =
+        rig.mems_board().call([range = device->range_g, odr = device->odr_hz](
+                                  rig::MemsBoard& b, std::stop_token) -> Result<rig::MemsSettings> {
             if (auto r = b.set_range(range); !r) {
                 return r.error();
             }

@@ -81,7 +81,9 @@ struct SequencerControl {
     std::stop_source abort;
 };
 
-/// The reference sensor's certificate table as the rig's reference table (for interpolation).
+/// The reference sensor's certificate table as the rig's reference table: for interpolation,
+/// and for run directories (its certificate number and laboratory as the "certificate" and
+/// "calibrated_by" keys).
 rig::ReferenceTable reference_table(const store::ReferenceSensor& sensor,
                                     const store::ReferenceCalibration& calibration);
 
