@@ -12,8 +12,11 @@ add_library(triaxcal_session STATIC
     src/result_json.cpp
     src/run_import.cpp
     src/run_export.cpp
+    src/auth.cpp
 )
 add_library(triaxcal::session ALIAS triaxcal_session)
 target_include_directories(triaxcal_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(triaxcal_session PUBLIC triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(triaxcal_session PRIVATE PkgConfig::SODIUM)
 triaxcal_warnings(triaxcal_session)

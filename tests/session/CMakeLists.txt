@@ -1,5 +1,6 @@
 triaxcal_add_test(NAME test_plan SOURCES test_plan.cpp LIBS triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_acquisition SOURCES test_acquisition.cpp LIBS triaxcal_session LABELS unit)
+triaxcal_add_test(NAME test_auth SOURCES test_auth.cpp LIBS triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_sequencer SOURCES test_sequencer.cpp LIBS triaxcal_session LABELS integration TIMEOUT 900)
 # Evaluation side (issue 4): run directory import, session evaluation, the result file.
 triaxcal_add_test(NAME test_run_import SOURCES test_run_import.cpp synthetic_run.hpp

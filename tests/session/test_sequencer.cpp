@@ -289,6 +289,8 @@ private slots:
                 control.abort.request_stop();
             }
         });
+        std::vector<session::RecordedPoint> shown; // what a live plot would get
+        hooks.point_recorded = [&](const session::RecordedPoint& p) { shown.push_back(p); };
         auto run = session::run_demo(*d.db, fast_demo(), hooks, control);
         QVERIFY2(run, run ? "" : run.error().message.c_str());
         QCOMPARE(run->report.outcome, session::RunOutcome::aborted);
@@ -297,6 +299,16 @@ private slots:
         QCOMPARE(s->state, store::SessionState::aborted);
         auto progress = store::session_progress(*d.db, run->session_id);
         QCOMPARE(progress->attempts, 3);
+        // Every committed point reached the live-plot hook, with its records and figures.
+        const auto stored = points_of(*d.db, run->session_id);
+        QCOMPARE(shown.size(), stored.size());
+        for (std::size_t k = 0; k < shown.size(); ++k) {
+            QCOMPARE(shown[k].frequency_hz, stored[k].frequency_hz);
+            QCOMPARE(shown[k].a_ref_rms, stored[k].measurement.a_ref_rms);
+            QVERIFY(shown[k].reference_volts.size() > 1000);
+            QCOMPARE(shown[k].mems_samples.size() % 3, std::size_t{0});
+            QVERIFY(shown[k].outputs_rms_lsb.maxCoeff() > 0.0);
+        }
     }
 
     void a_declined_prompt_pauses() {

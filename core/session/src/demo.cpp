@@ -1,9 +1,8 @@
 // The demonstration calibration on the simulated rig (demo.hpp).
-#include <triaxcal/session/demo.hpp>
-
 #include "sequencer_common.hpp"
 
 #include <triaxcal/rig/sim/physics.hpp>
+#include <triaxcal/session/demo.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/planes.hpp>
@@ -24,8 +23,8 @@ namespace {
 
 const store::Actor demo_setup = {std::nullopt, "demo", "demonstration laboratory set-up"};
 
-template <class T> Result<std::int64_t> id_or_insert(Result<std::optional<T>> found,
-                                                     auto&& insert) {
+template <class T>
+Result<std::int64_t> id_or_insert(Result<std::optional<T>> found, auto&& insert) {
     if (!found) {
         return found.error();
     }
@@ -73,7 +72,8 @@ Result<std::int64_t> demo_reference(store::Database& db, const rig::sim::SimConf
     if (!current) {
         return current.error();
     }
-    if (*current && (*current)->calibrated_on == cert.calibrated && (*current)->due_on == cert.due) {
+    if (*current && (*current)->calibrated_on == cert.calibrated &&
+        (*current)->due_on == cert.due) {
         return (*current)->id;
     }
     store::ReferenceCalibration c;
@@ -83,8 +83,8 @@ Result<std::int64_t> demo_reference(store::Database& db, const rig::sim::SimConf
     c.calibrated_on = cert.calibrated;
     c.due_on = cert.due;
     for (const auto& row : cert.rows) {
-        c.points.push_back({row.frequency_hz, row.sensitivity_v_per_ms2, row.phase_deg,
-                            row.u_rel_percent, 2.0});
+        c.points.push_back(
+            {row.frequency_hz, row.sensitivity_v_per_ms2, row.phase_deg, row.u_rel_percent, 2.0});
     }
     return store::add_reference_calibration(db, demo_setup, c);
 }
@@ -98,9 +98,9 @@ QJsonObject demo_tag(const DemoOptions& o) {
 
 Result<std::optional<std::int64_t>> find_demo_session(store::Database& db, const DemoOptions& o) {
     using store::SessionState;
-    store::SessionFilter filter{{SessionState::planned, SessionState::running,
-                                 SessionState::paused, SessionState::failed},
-                                0};
+    store::SessionFilter filter{
+        {SessionState::planned, SessionState::running, SessionState::paused, SessionState::failed},
+        0};
     if (o.reuse_completed) {
         filter.states.push_back(SessionState::completed);
     }
@@ -132,8 +132,9 @@ Result<std::optional<std::int64_t>> usable_characterisation(store::Database& db,
     }
     for (double f : freqs) {
         const auto& pts = (*ch)->characterisation.points;
-        if (std::none_of(pts.begin(), pts.end(),
-                         [f](const auto& p) { return std::abs(p.frequency_hz / f - 1.0) < 1e-9; })) {
+        if (std::none_of(pts.begin(), pts.end(), [f](const auto& p) {
+                return std::abs(p.frequency_hz / f - 1.0) < 1e-9;
+            })) {
             return std::optional<std::int64_t>();
         }
     }
@@ -142,7 +143,9 @@ Result<std::optional<std::int64_t>> usable_characterisation(store::Database& db,
 
 } // namespace
 
-std::vector<double> fast_demo_frequencies() { return {10.0, 80.0, 630.0, 2500.0}; }
+std::vector<double> fast_demo_frequencies() {
+    return {10.0, 80.0, 630.0, 2500.0};
+}
 
 CalibrationPlan demo_plan(const DemoOptions& options) {
     CalibrationPlan plan = default_calibration_plan();
@@ -224,14 +227,15 @@ Result<DemoLab> prepare_demo_lab(store::Database& db, const rig::sim::SimConfig&
 }
 
 Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
-                         const SequencerHooks& hooks, SequencerControl& control,
-                         rig::Rig* bench) {
+                         const SequencerHooks& hooks, SequencerControl& control, rig::Rig* bench) {
     const rig::sim::SimConfig sim = demo_sim_config(options.seed, db.today());
     auto lab = prepare_demo_lab(db, sim);
     if (!lab) {
         return lab.error();
     }
-    const store::Actor operator_actor{lab->operator_id, "demo-operator", "demo calibration"};
+    const store::Actor operator_actor =
+        options.actor ? *options.actor
+                      : store::Actor{lab->operator_id, "demo-operator", "demo calibration"};
     rig::RigConfig rig_config; // every instrument simulated
     rig_config.simulation = rig::sim::to_json(sim);
     std::unique_ptr<rig::Rig> own;
@@ -298,7 +302,7 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
         store::NewSession s;
         s.device_id = lab->device_id;
         s.reference_calibration_id = lab->reference_calibration_id;
-        s.operator_id = lab->operator_id;
+        s.operator_id = operator_actor.user_id.value_or(lab->operator_id);
         s.model = options.model;
         s.seed = options.seed;
         s.max_attempts = plan.rules.max_attempts;

@@ -415,6 +415,22 @@ Result<RunReport> run_calibration(rig::Rig& rig, store::Database& db, const stor
         }
         ++report.points_measured;
         drive_hint[pos.id] = level->drive;
+        if (hooks.point_recorded) {
+            RecordedPoint shown;
+            shown.plane_id = pos.plane_code;
+            shown.rotation_deg = pos.rotation_deg;
+            shown.frequency_hz = f;
+            shown.attempt = np.attempt;
+            shown.accepted = analysed->accepted();
+            shown.reject_reason = analysed->point.reject_reason;
+            shown.reference_volts = std::move(recs.reference_volts);
+            shown.sample_rate_hz = recs.sample_rate_hz;
+            shown.mems_samples = std::move(recs.mems_samples);
+            shown.odr_hz = recs.odr_nominal_hz;
+            shown.a_ref_rms = analysed->point.measurement.a_ref_rms;
+            shown.outputs_rms_lsb = analysed->point.measurement.outputs_rms.cwiseAbs();
+            hooks.point_recorded(shown);
+        }
         if (!analysed->accepted()) {
             ++rejected;
             detail::report(hooks, point_name + " rejected: " + analysed->point.reject_reason +

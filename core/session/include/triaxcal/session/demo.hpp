@@ -29,6 +29,9 @@ struct DemoOptions {
     /// Also take up the demo's completed session (and run nothing): for a run that was stopped
     /// after the measurements but before its result was written.
     bool reuse_completed = false;
+    /// Who runs it (the GUI's signed-in user): the session's operator and the audit trail's
+    /// actor. Nothing: the demo laboratory's demo operator.
+    std::optional<store::Actor> actor;
 };
 
 /// The plan of the demo: default_calibration_plan(), or with fast its positions at

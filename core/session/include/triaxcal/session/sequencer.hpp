@@ -64,6 +64,23 @@ struct Progress {
     std::optional<double> remaining_s; ///< estimated time remaining (wall clock)
 };
 
+/// A point just committed, for live plots: its records (the reference channel in volts, the
+/// MEMS samples x, y, z interleaved) and what the analysis made of them.
+struct RecordedPoint {
+    std::string plane_id;
+    double rotation_deg = 0.0;
+    double frequency_hz = 0.0;
+    int attempt = 1;
+    bool accepted = false;
+    std::string reject_reason;
+    std::vector<double> reference_volts;
+    double sample_rate_hz = 0.0;
+    std::vector<std::int32_t> mems_samples;
+    double odr_hz = 0.0;
+    double a_ref_rms = 0.0;                                   ///< m/s² RMS
+    Eigen::Vector3d outputs_rms_lsb = Eigen::Vector3d::Zero(); ///< |MEMS axis phasors|, LSB RMS
+};
+
 /// Who answers prompts and hears about progress. Called on the sequencer's thread.
 struct SequencerHooks {
     /// Blocks until the operator has done what the prompt says (true), or declines (false: the
@@ -72,6 +89,8 @@ struct SequencerHooks {
     std::function<void(const Progress&)> progress;
     /// A line for the log: what happened (a point rejected and why, a pause, a resume).
     std::function<void(const std::string&)> message;
+    /// Every committed point (accepted or rejected), after its transaction.
+    std::function<void(const RecordedPoint&)> point_recorded;
 };
 
 /// Pause and abort requests from another thread (the GUI): pause takes effect after the point
