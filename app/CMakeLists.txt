@@ -1,2 +1,5 @@
 add_subdirectory(cli)
 add_subdirectory(emulator)
+if(TRIAXCAL_BUILD_GUI)
+    add_subdirectory(gui)
+endif()

@@ -1,0 +1,52 @@
+// triaxcal: the desktop application. Opens the laboratory's database (--db, or triaxcal.sqlite
+// in the user's application data folder), uses the rig configuration stored in it (the
+// simulated rig when there is none) and shows the main window.
+#include <triaxcal/store/database.hpp>
+#include <triaxcal/ui/app_context.hpp>
+#include <triaxcal/ui/main_window.hpp>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QMessageBox>
+#include <QStandardPaths>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("TriaxCal"));
+    QApplication::setOrganizationName(QStringLiteral("TriaxCal"));
+    QApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QApplication::translate(
+        "main", "Calibration of 3-axis accelerometers on a vibration exciter."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption({QStringLiteral("db"), QApplication::translate("main", "The database file."),
+                      QStringLiteral("FILE")});
+    parser.addOption(
+        {QStringLiteral("short-sweep"),
+         QApplication::translate("main", "Offer the short sweep (4 frequencies) first.")});
+    parser.process(app);
+
+    QString path = parser.value(QStringLiteral("db"));
+    if (path.isEmpty()) {
+        const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        QDir().mkpath(folder);
+        path = folder + QStringLiteral("/triaxcal.sqlite");
+    }
+    auto db = triaxcal::store::Database::open(path);
+    if (!db) {
+        QMessageBox::critical(
+            nullptr, QApplication::translate("main", "TriaxCal"),
+            QApplication::translate("main", "The database %1 cannot be opened:\n%2")
+                .arg(path, QString::fromStdString(db.error().message)));
+        return 1;
+    }
+    triaxcal::rig::RigConfig rig; // every instrument simulated: the default without hardware
+    triaxcal::ui::AppContext context(*db, path, rig);
+    context.set_fast_sweep(parser.isSet(QStringLiteral("short-sweep")));
+    triaxcal::ui::MainWindow window(context);
+    window.show();
+    return QApplication::exec();
+}

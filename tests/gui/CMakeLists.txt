@@ -1,0 +1,22 @@
+# The desktop application driven offscreen (QT_QPA_PLATFORM=offscreen) by clicks and keys.
+triaxcal_add_test(NAME test_gui_sign_in SOURCES test_gui_sign_in.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS gui)
+target_include_directories(test_gui_sign_in PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+triaxcal_add_test(NAME test_gui_calibration SOURCES test_gui_calibration.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS "gui;slow" TIMEOUT 1500)
+target_include_directories(test_gui_calibration PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+target_compile_definitions(test_gui_calibration PRIVATE TRIAXCAL_CLI="$<TARGET_FILE:triaxcal-cli>")
+add_dependencies(test_gui_calibration triaxcal-cli)
+
+# Screenshots under Xvfb (xcb): written to screenshots/ in this build folder;
+# scripts/update-screenshots.sh copies them to docs/screenshots.
+add_executable(test_gui_screenshots test_gui_screenshots.cpp)
+target_link_libraries(test_gui_screenshots PRIVATE Qt6::Test triaxcal_ui Qt6::Widgets)
+target_include_directories(test_gui_screenshots PRIVATE ${PROJECT_SOURCE_DIR}/ui/src
+    ${PROJECT_SOURCE_DIR}/tests/support)
+triaxcal_warnings(test_gui_screenshots)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_test(NAME test_gui_screenshots
+    COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_gui_screenshots>)
+set_tests_properties(test_gui_screenshots PROPERTIES LABELS "gui;slow" TIMEOUT 900
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;TRIAXCAL_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots")

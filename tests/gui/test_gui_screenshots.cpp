@@ -1,0 +1,166 @@
+// Screenshots of every main screen (issue 5), taken under Xvfb by the test suite (CTest runs
+// this program through xvfb-run with the xcb platform): sign-in, home, the calibration wizard's
+// setup and its sweep (a mounting prompt, progress and the live plots fed with recorded
+// points), the results (sensitivities, matrix, budget) and the users. They are written to
+// TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
+// scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
+// the window's size and more than a few hundred colours (text, plots), not an empty frame.
+#include "calibrate_page.hpp"
+#include "calibration_runner.hpp"
+#include "results_page.hpp"
+
+#include <triaxcal/session/auth.hpp>
+#include <triaxcal/session/demo.hpp>
+#include <triaxcal/store/laboratory.hpp>
+#include <triaxcal/store/points.hpp>
+#include <triaxcal/ui/main_window.hpp>
+
+#include <QApplication>
+#include <QDir>
+#include <QImage>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSet>
+#include <QStackedWidget>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace triaxcal;
+
+namespace {
+
+QString shot_dir() {
+    const QString d =
+        qEnvironmentVariable("TRIAXCAL_SCREENSHOT_DIR", QStringLiteral("screenshots"));
+    QDir().mkpath(d);
+    return d;
+}
+
+/// Saves the window and checks it is a picture, not an empty frame.
+void shoot(QWidget& window, const QString& name) {
+    QApplication::processEvents();
+    const QImage image = window.grab().toImage();
+    const QString path = QDir(shot_dir()).filePath(name + QStringLiteral(".png"));
+    QVERIFY2(image.save(path), qPrintable(path));
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 3) {
+        for (int x = 0; x < image.width(); x += 3) {
+            colours.insert(image.pixel(x, y));
+        }
+    }
+    QVERIFY2(colours.size() > 100,
+             qPrintable(QStringLiteral("%1: only %2 colours").arg(name).arg(colours.size())));
+}
+
+} // namespace
+
+class TestGuiScreenshots : public QObject {
+    Q_OBJECT
+
+private slots:
+    void every_main_screen() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
+        auto db = store::Database::open(path);
+        QVERIFY(db);
+        store::Laboratory lab;
+        lab.name = "Vibration laboratory";
+        lab.address = "Strada delle Cacce 91, Torino";
+        auto admin = session::create_first_administrator(*db, lab, "ada", "Ada Rossi",
+                                                         "correct horse battery");
+        QVERIFY2(admin, admin ? "" : admin.error().message.c_str());
+        // A completed short calibration to review.
+        session::DemoOptions options;
+        options.fast = true;
+        options.tag = "screenshots";
+        session::SequencerControl control;
+        auto run = session::run_demo(*db, options, {}, control);
+        QVERIFY2(run, run ? "" : run.error().message.c_str());
+        session::EvaluationOptions evaluation;
+        evaluation.trials = 20'000;
+        auto evaluated = session::evaluate_session(*db, store::system_actor("screenshots"),
+                                                   run->session_id, evaluation);
+        QVERIFY2(evaluated, evaluated ? "" : evaluated.error().message.c_str());
+
+        ui::AppContext context(*db, path, rig::RigConfig{});
+        context.set_fast_sweep(true);
+        ui::MainWindow window(context);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+        auto* user = window.findChild<QLineEdit*>(QStringLiteral("signInUsername"));
+        auto* password = window.findChild<QLineEdit*>(QStringLiteral("signInPassword"));
+        QVERIFY(user && password);
+        QTest::keyClicks(user, QStringLiteral("ada"));
+        QTest::keyClicks(password, QStringLiteral("correct horse battery"));
+        shoot(window, QStringLiteral("sign_in"));
+        QTest::keyClick(password, Qt::Key_Return);
+        QTRY_VERIFY_WITH_TIMEOUT(context.user().has_value(), 30000);
+        shoot(window, QStringLiteral("home"));
+
+        window.show_screen(ui::MainWindow::Screen::calibrate);
+        shoot(window, QStringLiteral("calibrate_setup"));
+
+        // The sweep screen as it looks mid-run: a mounting prompt, progress, live plots.
+        auto* page = window.findChild<ui::CalibratePage*>();
+        auto* steps = window.findChild<QStackedWidget*>(QStringLiteral("calibrateSteps"));
+        QVERIFY(page && steps);
+        steps->setCurrentIndex(1);
+        ui::CalibrationRunner& runner = page->runner();
+        auto points = store::list_points(*db, run->session_id);
+        QVERIFY(points && points->size() >= 12);
+        for (std::size_t i = 0; i < 12; ++i) {
+            const store::Point& p = (*points)[i];
+            auto signals_ = session::load_point_signals(*db, p);
+            QVERIFY(signals_);
+            session::RecordedPoint r;
+            r.plane_id = "P35";
+            r.frequency_hz = p.frequency_hz;
+            r.accepted = p.status == store::PointStatus::accepted;
+            r.reference_volts = signals_->reference_volts;
+            r.sample_rate_hz = signals_->sample_rate_hz;
+            r.mems_samples = signals_->mems_samples;
+            r.odr_hz = signals_->odr_nominal_hz;
+            r.a_ref_rms = p.measurement.a_ref_rms;
+            r.outputs_rms_lsb = p.measurement.outputs_rms.cwiseAbs();
+            emit runner.pointRecorded(ui::make_point_view(r));
+        }
+        session::Progress progress;
+        progress.stage = "calibrating";
+        progress.done = 12;
+        progress.total = 40;
+        progress.point = "P35_r45 at 80 Hz, attempt 1";
+        progress.remaining_s = 95;
+        emit runner.progressed(progress);
+        session::Prompt prompt;
+        prompt.kind = session::Prompt::Kind::mount_position;
+        prompt.plane_id = "P35";
+        prompt.tilt_deg = 35;
+        prompt.rotation_deg = 45;
+        prompt.text = "Mount plane P35 (35°) on the exciter and the MEMS on it at ω = 45°";
+        emit runner.prompted(prompt);
+        shoot(window, QStringLiteral("calibrate_sweep"));
+        steps->setCurrentIndex(0);
+
+        auto* results = window.findChild<ui::ResultsPage*>();
+        QVERIFY(results);
+        results->show_evaluation(std::make_shared<const session::SessionEvaluation>(*evaluated));
+        window.show_screen(ui::MainWindow::Screen::results);
+        auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("resultsTabs"));
+        QVERIFY(tabs);
+        const QStringList names{QStringLiteral("results_sensitivities"),
+                                QStringLiteral("results_matrix"), QStringLiteral("results_budget")};
+        for (int t = 0; t < tabs->count(); ++t) {
+            tabs->setCurrentIndex(t);
+            shoot(window, names.value(t, QStringLiteral("results_%1").arg(t)));
+        }
+        window.show_screen(ui::MainWindow::Screen::users);
+        shoot(window, QStringLiteral("users"));
+    }
+};
+
+QTEST_MAIN(TestGuiScreenshots)
+#include "test_gui_screenshots.moc"

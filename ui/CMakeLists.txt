@@ -1,0 +1,29 @@
+# triaxcal_ui: the desktop application's screens as a static library (STYLE.md): the guided
+# calibration, plots, review, records and settings. The executable (app/gui) is a main.cpp over
+# it; tests/gui drives it offscreen.
+
+add_library(triaxcal_ui STATIC
+    # Shell: context, window, navigation
+    include/triaxcal/ui/app_context.hpp
+    include/triaxcal/ui/main_window.hpp
+    src/main_window.cpp
+    # Sign-in, first start, users and the audit trail of a record
+    src/sign_in_page.cpp
+    src/first_start_page.cpp
+    src/users_page.cpp
+    src/audit_view.cpp
+    # Calibration: the runner thread, the wizard, live plots, home
+    src/calibration_runner.cpp
+    src/home_page.cpp
+    src/calibrate_page.cpp
+    src/mounting_view.cpp
+    src/live_plots.cpp
+    # Review
+    src/results_page.cpp
+)
+add_library(triaxcal::ui ALIAS triaxcal_ui)
+target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(triaxcal_ui PUBLIC triaxcal_session Qt6::Widgets
+    PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
+triaxcal_warnings(triaxcal_ui)
