@@ -35,6 +35,16 @@ target_link_libraries(triaxcal_bench_analyze PRIVATE benchmark::benchmark triaxc
 target_include_directories(triaxcal_bench_analyze PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../session)
 triaxcal_warnings(triaxcal_bench_analyze)
 
+# GUI responsiveness during a live sweep: the longest event-loop stall and the plot frame time.
+if(TRIAXCAL_BUILD_GUI)
+    add_executable(triaxcal_bench_gui_responsiveness bench_gui_responsiveness.cpp)
+    target_link_libraries(triaxcal_bench_gui_responsiveness PRIVATE benchmark::benchmark triaxcal_ui
+        Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+    target_include_directories(triaxcal_bench_gui_responsiveness PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+    triaxcal_warnings(triaxcal_bench_gui_responsiveness)
+    set(_gui_bench triaxcal_bench_gui_responsiveness)
+endif()
+
 # What test.sh builds in Release: the benchmark programs alone (the tests run in the asan build).
 add_custom_target(benchmarks DEPENDS triaxcal_bench_fit triaxcal_bench_sensitivity
-    triaxcal_bench_calibration triaxcal_bench_uncertainty triaxcal_bench_analyze)
+    triaxcal_bench_calibration triaxcal_bench_uncertainty triaxcal_bench_analyze ${_gui_bench})
