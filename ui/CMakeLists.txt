@@ -7,6 +7,9 @@ add_library(triaxcal_ui STATIC
     include/triaxcal/ui/app_context.hpp
     include/triaxcal/ui/main_window.hpp
     src/main_window.cpp
+    include/triaxcal/ui/language.hpp
+    src/language.cpp
+    src/settings_page.cpp
     # Sign-in, first start, users and the audit trail of a record
     src/sign_in_page.cpp
     src/first_start_page.cpp
@@ -20,10 +23,18 @@ add_library(triaxcal_ui STATIC
     src/live_plots.cpp
     # Review
     src/results_page.cpp
+    # Records: reference sensors, devices and customers
+    src/references_page.cpp
+    src/devices_page.cpp
 )
 add_library(triaxcal::ui ALIAS triaxcal_ui)
 target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(triaxcal_ui PUBLIC triaxcal_session Qt6::Widgets
-    PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg QCustomPlotQt6::QCustomPlotQt6)
+    PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg Qt6::SerialPort QCustomPlotQt6::QCustomPlotQt6)
 triaxcal_warnings(triaxcal_ui)
+
+# English is the source; translations/triaxcal_<code>.ts become :/i18n/triaxcal_<code>.qm
+# (language.hpp). `cmake --build … --target update_translations` runs lupdate over the sources.
+qt_add_translations(triaxcal_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/triaxcal_it.ts
+    LUPDATE_OPTIONS -no-obsolete -locations relative)

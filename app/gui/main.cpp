@@ -3,6 +3,7 @@
 // simulated rig when there is none) and shows the main window.
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/ui/app_context.hpp>
+#include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
 #include <QApplication>
@@ -10,12 +11,17 @@
 #include <QDir>
 #include <QMessageBox>
 #include <QStandardPaths>
+#include <QTranslator>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("TriaxCal"));
     QApplication::setOrganizationName(QStringLiteral("TriaxCal"));
     QApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));
+
+    // The language chosen in Settings (or the system's), before any window is made.
+    QTranslator translator;
+    triaxcal::ui::apply_language(app, translator, triaxcal::ui::chosen_language());
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(

@@ -19,4 +19,10 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 add_test(NAME test_gui_screenshots
     COMMAND ${XVFB_RUN} -a -s "-screen 0 1600x1000x24" $<TARGET_FILE:test_gui_screenshots>)
 set_tests_properties(test_gui_screenshots PROPERTIES LABELS "gui;slow" TIMEOUT 900
-    ENVIRONMENT "QT_QPA_PLATFORM=xcb;TRIAXCAL_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots")
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;TRIAXCAL_SCREENSHOT_DIR=${CMAKE_BINARY_DIR}/screenshots;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1")
+# ASAN_OPTIONS without test.sh's strict_string_checks: libxkbcommon-x11 (the xcb platform's
+# keyboard setup) calls strndup() on a length-bounded buffer that is not NUL-terminated, which
+# is correct C but is reported under strict_string_checks. Only this test uses xcb.
+triaxcal_add_test(NAME test_gui_records SOURCES test_gui_records.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS gui)
+target_include_directories(test_gui_records PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)

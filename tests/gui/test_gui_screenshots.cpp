@@ -1,7 +1,8 @@
-// Screenshots of every main screen (issue 5), taken under Xvfb by the test suite (CTest runs
-// this program through xvfb-run with the xcb platform): sign-in, home, the calibration wizard's
-// setup and its sweep (a mounting prompt, progress and the live plots fed with recorded
-// points), the results (sensitivities, matrix, budget) and the users. They are written to
+// Screenshots of every main screen (issue 5), in English and in Italian, taken under Xvfb by the
+// test suite (CTest runs this program through xvfb-run with the xcb platform): sign-in, home,
+// the calibration wizard's setup and its sweep (a mounting prompt, progress and the live plots
+// fed with recorded points), the results (sensitivities, matrix, budget), reference sensors,
+// devices, users and settings. Italian ones end in _it. They are written to
 // TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
 // scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
 // the window's size and more than a few hundred colours (text, plots), not an empty frame.
@@ -13,6 +14,7 @@
 #include <triaxcal/session/demo.hpp>
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/points.hpp>
+#include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
 #include <QApplication>
@@ -26,6 +28,7 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTranslator>
 
 using namespace triaxcal;
 
@@ -38,8 +41,11 @@ QString shot_dir() {
     return d;
 }
 
+QString suffix; ///< "" for English, "_it" for Italian
+
 /// Saves the window and checks it is a picture, not an empty frame.
-void shoot(QWidget& window, const QString& name) {
+void shoot(QWidget& window, const QString& base_name) {
+    const QString name = base_name + suffix;
     QApplication::processEvents();
     const QImage image = window.grab().toImage();
     const QString path = QDir(shot_dir()).filePath(name + QStringLiteral(".png"));
@@ -60,7 +66,16 @@ class TestGuiScreenshots : public QObject {
     Q_OBJECT
 
 private slots:
+    void every_main_screen_data() {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("English") << QStringLiteral("en");
+        QTest::newRow("Italian") << QStringLiteral("it");
+    }
     void every_main_screen() {
+        QFETCH(QString, language);
+        QTranslator translator;
+        QVERIFY(ui::apply_language(*QCoreApplication::instance(), translator, language));
+        suffix = language == QLatin1String("en") ? QString() : QStringLiteral("_") + language;
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
         auto db = store::Database::open(path);
@@ -90,6 +105,11 @@ private slots:
         window.resize(1400, 900);
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* navigation = window.findChild<QListWidget*>(QStringLiteral("navigation"));
+        QVERIFY(navigation);
+        // The Italian screens are in Italian: the translation is loaded and used.
+        QCOMPARE(navigation->item(1)->text() == QLatin1String("Calibrate"),
+                 language == QLatin1String("en"));
 
         auto* user = window.findChild<QLineEdit*>(QStringLiteral("signInUsername"));
         auto* password = window.findChild<QLineEdit*>(QStringLiteral("signInPassword"));
@@ -157,8 +177,16 @@ private slots:
             tabs->setCurrentIndex(t);
             shoot(window, names.value(t, QStringLiteral("results_%1").arg(t)));
         }
+        window.show_screen(ui::MainWindow::Screen::references);
+        shoot(window, QStringLiteral("references"));
+        window.show_screen(ui::MainWindow::Screen::devices);
+        shoot(window, QStringLiteral("devices"));
         window.show_screen(ui::MainWindow::Screen::users);
         shoot(window, QStringLiteral("users"));
+        window.show_screen(ui::MainWindow::Screen::settings);
+        shoot(window, QStringLiteral("settings"));
+        QVERIFY(
+            ui::apply_language(*QCoreApplication::instance(), translator, QStringLiteral("en")));
     }
 };
 

@@ -1,8 +1,11 @@
 // The application window (main_window.hpp).
 #include "calibrate_page.hpp"
+#include "devices_page.hpp"
 #include "first_start_page.hpp"
 #include "home_page.hpp"
+#include "references_page.hpp"
 #include "results_page.hpp"
+#include "settings_page.hpp"
 #include "sign_in_page.hpp"
 #include "users_page.hpp"
 
@@ -39,8 +42,9 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     auto* layout = new QHBoxLayout(application);
     navigation_ = new QListWidget(application);
     navigation_->setObjectName(QStringLiteral("navigation"));
-    navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Users")});
-    navigation_->setMaximumWidth(navigation_->sizeHintForColumn(0) * 2 + 24);
+    navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Reference sensors"),
+                           tr("Devices and customers"), tr("Users"), tr("Settings")});
+    navigation_->setMaximumWidth(navigation_->sizeHintForColumn(0) + 32);
     screens_ = new QStackedWidget(application);
     home_ = new HomePage(context_, screens_);
     calibrate_ = new CalibratePage(context_, screens_);
@@ -49,7 +53,10 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     screens_->addWidget(home_);
     screens_->addWidget(calibrate_);
     screens_->addWidget(results_);
+    screens_->addWidget(new ReferencesPage(context_));
+    screens_->addWidget(new DevicesPage(context_));
     screens_->addWidget(users);
+    screens_->addWidget(new SettingsPage(context_));
     layout->addWidget(navigation_);
     layout->addWidget(screens_, 1);
     outer_->addWidget(application);

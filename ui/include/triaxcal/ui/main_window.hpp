@@ -22,7 +22,7 @@ class MainWindow : public QMainWindow {
 public:
     explicit MainWindow(AppContext& context, QWidget* parent = nullptr);
 
-    enum class Screen { home, calibrate, results, users };
+    enum class Screen { home, calibrate, results, references, devices, users, settings };
     void show_screen(Screen screen);
 
 protected:
