@@ -1,6 +1,7 @@
 // The first start of a new database (first_start_page.hpp).
 #include "first_start_page.hpp"
 
+#include "form_widgets.hpp"
 #include "sign_in_page.hpp" // run_in_background, error labels
 
 #include <triaxcal/session/auth.hpp>
@@ -17,22 +18,6 @@
 #include <QVBoxLayout>
 
 namespace triaxcal::ui {
-
-namespace {
-
-QLineEdit* line_edit(QWidget* parent, const QString& object_name) {
-    auto* edit = new QLineEdit(parent);
-    edit->setObjectName(object_name);
-    return edit;
-}
-
-QLabel* buddy_label(const QString& text, QWidget* buddy, QWidget* parent) {
-    auto* label = new QLabel(text, parent);
-    label->setBuddy(buddy);
-    return label;
-}
-
-} // namespace
 
 FirstStartPage::FirstStartPage(AppContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {

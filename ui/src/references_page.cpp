@@ -2,6 +2,7 @@
 #include "references_page.hpp"
 
 #include "audit_view.hpp"
+#include "form_widgets.hpp"
 #include "sign_in_page.hpp" // error labels, sentence()
 
 #include <triaxcal/rig/reference_table.hpp>
@@ -29,29 +30,6 @@ namespace {
 
 const char* const sensor_added_reason = "reference sensor added";
 const char* const calibration_imported_reason = "reference calibration imported";
-
-QLineEdit* line_edit(QWidget* parent, const QString& object_name) {
-    auto* edit = new QLineEdit(parent);
-    edit->setObjectName(object_name);
-    return edit;
-}
-
-QLabel* buddy_label(const QString& text, QWidget* buddy, QWidget* parent) {
-    auto* label = new QLabel(text, parent);
-    label->setBuddy(buddy);
-    return label;
-}
-
-QTableView* read_only_table(QWidget* parent, const QString& object_name) {
-    auto* table = new QTableView(parent);
-    table->setObjectName(object_name);
-    table->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table->setSelectionMode(QAbstractItemView::SingleSelection);
-    table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table->verticalHeader()->hide();
-    table->horizontalHeader()->setStretchLastSection(true);
-    return table;
-}
 
 QStandardItem* item(const QString& text) {
     auto* it = new QStandardItem(text);

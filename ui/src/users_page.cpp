@@ -2,6 +2,7 @@
 #include "users_page.hpp"
 
 #include "audit_view.hpp"
+#include "form_widgets.hpp"
 #include "sign_in_page.hpp" // run_in_background, error labels
 
 #include <triaxcal/session/auth.hpp>
@@ -50,21 +51,6 @@ QComboBox* role_combo(QWidget* parent, const QString& object_name) {
         combo->addItem(role_name(role), static_cast<int>(role));
     }
     return combo;
-}
-
-QLineEdit* line_edit(QWidget* parent, const QString& object_name, bool password = false) {
-    auto* edit = new QLineEdit(parent);
-    edit->setObjectName(object_name);
-    if (password) {
-        edit->setEchoMode(QLineEdit::Password);
-    }
-    return edit;
-}
-
-QLabel* buddy_label(const QString& text, QWidget* buddy, QWidget* parent) {
-    auto* label = new QLabel(text, parent);
-    label->setBuddy(buddy);
-    return label;
 }
 
 } // namespace
