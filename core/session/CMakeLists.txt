@@ -3,6 +3,7 @@
 # or a recorded run directory into a result (FORMATS.md §6).
 add_library(triaxcal_session STATIC
     src/plan.cpp
+    src/plan_templates.cpp
     src/acquisition.cpp
     src/point_record.cpp
     src/sequencer.cpp

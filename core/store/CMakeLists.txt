@@ -5,6 +5,7 @@ add_library(triaxcal_store STATIC
     src/database.cpp
     src/migrations.cpp
     src/schema_v1.cpp
+    src/schema_v2.cpp
     src/sql.cpp
     src/raw_store.cpp
     src/audit.cpp
@@ -20,6 +21,7 @@ add_library(triaxcal_store STATIC
     src/planes.cpp
     src/raw_records.cpp
     src/sessions.cpp
+    src/conditions.cpp
     src/points.cpp
     src/results.cpp
     src/certificates.cpp

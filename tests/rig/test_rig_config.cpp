@@ -1,5 +1,6 @@
 // The rig configuration, the driver registration list and the operator-set instruments.
 #include <triaxcal/rig/manual_instruments.hpp>
+#include <triaxcal/rig/rig.hpp>
 #include <triaxcal/rig/rig_config.hpp>
 
 #include <QJsonDocument>
@@ -119,6 +120,37 @@ private slots:
         QVERIFY(!no_delay.ok());
         QVERIFY(QString::fromStdString(no_delay.error().message)
                     .contains(QStringLiteral("vibrometer.options.decoder_delay_s")));
+    }
+
+    // What the Settings screen checks before it saves a configuration: the same refusals as
+    // Rig::create, without opening anything.
+    void check_without_opening() {
+        RigConfig all_simulated;
+        QVERIFY(check_rig_config(all_simulated).ok());
+
+        RigConfig serial;
+        serial.mems_board.driver = "txb-serial";
+        auto no_port = check_rig_config(serial, QStringLiteral("settings"));
+        QVERIFY(!no_port.ok());
+        QVERIFY2(QString::fromStdString(no_port.error().message)
+                     .contains(QStringLiteral("mems_board.options.port")),
+                 no_port.error().message.c_str());
+        // A port that does not exist is only found when the rig is built.
+        serial.mems_board.options = parse(R"({"port": "/dev/ttyTRIAXCAL-none", "baud": 921600})");
+        QVERIFY(check_rig_config(serial).ok());
+        QVERIFY(!Rig::create(serial).ok());
+        serial.mems_board.options = parse(R"({"port": "/dev/ttyACM0", "baud": -3})");
+        QVERIFY(!check_rig_config(serial).ok());
+
+        RigConfig manual_fixture;
+        manual_fixture.fixture.driver = "manual";
+        auto mixed = check_rig_config(manual_fixture);
+        QVERIFY(!mixed.ok());
+        QVERIFY(QString::fromStdString(mixed.error().message).contains(QStringLiteral("fixture")));
+
+        RigConfig bad_world;
+        bad_world.simulation = parse(R"({"seed": "one"})");
+        QVERIFY(!check_rig_config(bad_world).ok());
     }
 };
 

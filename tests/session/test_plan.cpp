@@ -1,9 +1,13 @@
 // Plans (plan.hpp): the default plan of the issue, JSON round trip with errors naming the field,
-// and the refusal of plans that cannot determine the matrix.
+// the refusal of plans that cannot determine the matrix, and saved plan templates.
 #include <triaxcal/session/plan.hpp>
+#include <triaxcal/session/plan_templates.hpp>
+#include <triaxcal/store/audit.hpp>
+#include <triaxcal/store/settings.hpp>
 
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QTemporaryDir>
 #include <QTest>
 
 using namespace triaxcal;
@@ -106,6 +110,65 @@ private slots:
         QVERIFY2(m.contains(QLatin1Char('y')), qPrintable(m));
         plan.positions.push_back({"P35", 35.0, 90.0, "x,y,z"});
         QVERIFY(check_plan(plan).ok());
+    }
+
+    void plan_templates_are_saved_replaced_and_deleted() {
+        QTemporaryDir dir;
+        auto db = store::Database::open(dir.filePath(QStringLiteral("lab.db")));
+        QVERIFY2(db.ok(), db ? "" : db.error().message.c_str());
+        const store::Actor actor = store::system_actor("plan templates");
+        auto none = list_plan_templates(*db);
+        QVERIFY(none.ok());
+        QVERIFY(none->empty());
+
+        CalibrationPlan low = default_calibration_plan();
+        low.frequencies_hz = {5.0, 10.0, 20.0};
+        low.rules.max_attempts = 5;
+        QVERIFY(save_plan_template(*db, actor, {"Low band", low}).ok());
+        CalibrationPlan mid = default_calibration_plan();
+        mid.frequencies_hz = {160.0};
+        QVERIFY(save_plan_template(*db, actor, {"Acceptance", mid}).ok());
+        auto two = list_plan_templates(*db);
+        QVERIFY(two.ok());
+        QCOMPARE(two->size(), std::size_t(2));
+        QCOMPARE((*two)[0].name, std::string("Acceptance")); // by name
+        QCOMPARE((*two)[1].plan.frequencies_hz, low.frequencies_hz);
+        QCOMPARE((*two)[1].plan.rules.max_attempts, 5);
+        QCOMPARE((*two)[1].plan.positions.size(), low.positions.size());
+        QCOMPARE((*two)[1].plan.positions[3].rotation_deg, low.positions[3].rotation_deg);
+
+        low.frequencies_hz = {8.0};
+        QVERIFY(save_plan_template(*db, actor, {"Low band", low}).ok()); // replaces
+        auto replaced = list_plan_templates(*db);
+        QCOMPARE(replaced->size(), std::size_t(2));
+        QCOMPARE((*replaced)[1].plan.frequencies_hz, std::vector<double>{8.0});
+
+        // Refused: no name, or a plan that cannot determine S; nothing changes.
+        QVERIFY(!save_plan_template(*db, actor, {"  ", low}).ok());
+        CalibrationPlan flat;
+        flat.frequencies_hz = {80.0};
+        flat.positions = {{"P00", 0.0, 0.0, "x,y,z"}};
+        auto refused = save_plan_template(*db, actor, {"Flat", flat});
+        QVERIFY(!refused.ok());
+        QVERIFY2(refused.error().message.find("Flat") != std::string::npos,
+                 refused.error().message.c_str());
+        QCOMPARE(list_plan_templates(*db)->size(), std::size_t(2));
+
+        QCOMPARE(*delete_plan_template(*db, actor, "Acceptance"), true);
+        QCOMPARE(*delete_plan_template(*db, actor, "Acceptance"), false);
+        QCOMPARE(list_plan_templates(*db)->size(), std::size_t(1));
+
+        // Every change is in the audit trail; a damaged setting is reported, not ignored.
+        store::AuditFilter filter;
+        filter.table_name = "settings";
+        QVERIFY(list_audit(*db, filter)->size() >= 3);
+        QVERIFY(store::set_setting(*db, actor, plan_templates_key,
+                                   R"([{"name": "Broken", "plan": {"positions": 3}}])")
+                    .ok());
+        auto broken = list_plan_templates(*db);
+        QVERIFY(!broken.ok());
+        QVERIFY2(broken.error().message.find("Broken") != std::string::npos,
+                 broken.error().message.c_str());
     }
 
     void record_length_covers_enough_periods() {

@@ -119,8 +119,12 @@ private slots:
         }
         auto audit = list_audit(*db);
         QVERIFY(audit.ok());
-        QCOMPARE(audit->size(), std::size_t(1));
-        QCOMPARE(QString::fromStdString(audit->front().action), QStringLiteral("migrate"));
+        // One "migrate" row per schema step, in order.
+        QCOMPARE(audit->size(), static_cast<std::size_t>(latest_schema_version()));
+        for (std::size_t i = 0; i < audit->size(); ++i) {
+            QCOMPARE(QString::fromStdString((*audit)[i].action), QStringLiteral("migrate"));
+            QCOMPARE((*audit)[i].row_id, std::optional<std::int64_t>(i + 1));
+        }
         QCOMPARE(audit->front().row_id, std::optional<std::int64_t>(1));
         QCOMPARE(QString::fromStdString(audit->front().prev_hash),
                  QString::fromLatin1(audit_genesis_hash.data(), 64));
@@ -132,7 +136,7 @@ private slots:
         { QVERIFY(Database::open(path).ok()); }
         auto db = Database::open(path);
         QVERIFY(db.ok());
-        QCOMPARE(sql_count(db->connection(), "audit"), qint64(1));
+        QCOMPARE(sql_count(db->connection(), "audit"), qint64(latest_schema_version()));
     }
 
     void does_not_create_when_told_not_to() {
@@ -161,7 +165,7 @@ private slots:
                  QStringLiteral("made by step 2"));
         auto audit = list_audit(*db, AuditFilter{std::string("schema"), {}, {}, 0, false});
         QVERIFY(audit.ok());
-        QCOMPARE(audit->size(), std::size_t(2));
+        QCOMPARE(audit->size(), static_cast<std::size_t>(latest_schema_version() + 1));
         QCOMPARE(audit->back().row_id, std::optional<std::int64_t>(latest_schema_version() + 1));
     }
 
@@ -189,7 +193,7 @@ private slots:
             sql_value(db->connection(), "SELECT count(*) FROM sqlite_master WHERE name = 'test_v2'")
                 .toInt(),
             0);
-        QCOMPARE(sql_count(db->connection(), "audit"), qint64(1));
+        QCOMPARE(sql_count(db->connection(), "audit"), qint64(latest_schema_version()));
     }
 
     void refuses_a_newer_schema_and_leaves_it_alone() {
@@ -209,7 +213,7 @@ private slots:
                  m.c_str());
         RawConnection raw(path);
         QCOMPARE(sql_value(raw.db(), "PRAGMA user_version").toInt(), latest_schema_version() + 5);
-        QCOMPARE(sql_count(raw.db(), "audit"), qint64(1));
+        QCOMPARE(sql_count(raw.db(), "audit"), qint64(latest_schema_version()));
     }
 
     void refuses_files_that_are_not_triaxcal_databases() {
@@ -299,7 +303,8 @@ private slots:
         QVERIFY(all.ok());
         QCOMPARE(all->size(), std::size_t(1));
         QCOMPARE(QString::fromStdString(all->front().name), QStringLiteral("first"));
-        QCOMPARE(sql_count(db->connection(), "audit"), qint64(2)); // migrate + first
+        // the migrations and the first write
+        QCOMPARE(sql_count(db->connection(), "audit"), qint64(latest_schema_version() + 1));
     }
 
     void a_refused_write_records_nothing() {
@@ -354,7 +359,7 @@ private slots:
         QCOMPARE(all->size(), std::size_t(2));
         auto chain = verify_audit_chain(b->connection());
         QVERIFY(chain.ok());
-        QCOMPARE(chain->rows, std::int64_t(3));
+        QCOMPARE(chain->rows, std::int64_t(latest_schema_version() + 2)); // migrations, a, b
         QVERIFY(chain->problems.empty());
     }
 };

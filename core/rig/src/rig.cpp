@@ -51,10 +51,7 @@ Result<SerialBoardSettings> serial_settings(const QJsonObject& options, const QS
 
 } // namespace
 
-Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString& source,
-                                         RigFactories factories) {
-    std::unique_ptr<Rig> rig(new Rig());
-    rig->config_ = config;
+Result<bool> check_rig_config(const RigConfig& config, const QString& source) {
     if (config.fixture.driver != "simulated" &&
         (config.daq.driver == "simulated" || config.mems_board.driver == "simulated")) {
         return make_error(source.toStdString() +
@@ -62,6 +59,26 @@ Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString&
                           "since the simulated world must know what is mounted; set fixture to "
                           "\"simulated\" or use real instruments");
     }
+    if (config.uses_simulation()) {
+        if (auto sim_config = sim::sim_config_from_json(config.simulation); !sim_config) {
+            return make_error(source.toStdString() + ": simulation: " + sim_config.error().message);
+        }
+    }
+    if (config.mems_board.driver == "txb-serial") {
+        if (auto settings = serial_settings(config.mems_board.options, source); !settings) {
+            return settings.error();
+        }
+    }
+    return true;
+}
+
+Result<std::unique_ptr<Rig>> Rig::create(const RigConfig& config, const QString& source,
+                                         RigFactories factories) {
+    if (auto ok = check_rig_config(config, source); !ok) {
+        return ok.error();
+    }
+    std::unique_ptr<Rig> rig(new Rig());
+    rig->config_ = config;
     if (config.uses_simulation()) {
         auto sim_config = sim::sim_config_from_json(config.simulation);
         if (!sim_config) {

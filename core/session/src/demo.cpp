@@ -253,7 +253,7 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
     if (!found) {
         return found.error();
     }
-    const CalibrationPlan plan = demo_plan(options);
+    const CalibrationPlan plan = options.plan ? *options.plan : demo_plan(options);
     if (*found) {
         run.session_id = **found;
         run.resumed = true;
@@ -271,10 +271,32 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
         if (auto ok = check_plan(plan); !ok) {
             return ok.error();
         }
-        // Each plane once, characterised unless it already has a usable characterisation.
+        for (const auto& p : plan.positions) {
+            if (lab->planes.count(p.plane_id) == 0) {
+                std::string known;
+                for (const auto& [code, id] : lab->planes) {
+                    known += (known.empty() ? "" : ", ") + code;
+                }
+                return make_error("the plan mounts plane " + p.plane_id +
+                                  ", which the simulated bench does not have (it has " + known +
+                                  "): choose positions on those planes");
+            }
+        }
+        const std::int64_t reference_calibration_id =
+            options.reference_calibration_id.value_or(lab->reference_calibration_id);
+        // Each plane the plan mounts once, characterised unless it already has a usable
+        // characterisation. The rig keys follow the bench's plane order whichever planes the
+        // plan uses, so that a plane's records do not depend on the plan.
         std::map<std::string, std::int64_t> characterisation;
         std::uint64_t plane_index = 0;
         for (const auto& p : sim.planes) {
+            const bool mounted =
+                std::any_of(plan.positions.begin(), plan.positions.end(),
+                            [&](const PlannedPosition& pos) { return pos.plane_id == p.id; });
+            if (!mounted) {
+                ++plane_index;
+                continue;
+            }
             const std::int64_t plane_id = lab->planes.at(p.id);
             auto usable = usable_characterisation(db, plane_id, plan.frequencies_hz);
             if (!usable) {
@@ -282,7 +304,7 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
             }
             if (!*usable) {
                 CharacterisationPlan cp{p.id, p.tilt_deg, plan.frequencies_hz, plan.rules};
-                auto ref = detail::load_reference(db, lab->reference_calibration_id);
+                auto ref = detail::load_reference(db, reference_calibration_id);
                 if (!ref) {
                     return ref.error();
                 }
@@ -300,8 +322,9 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
             ++plane_index;
         }
         store::NewSession s;
-        s.device_id = lab->device_id;
-        s.reference_calibration_id = lab->reference_calibration_id;
+        s.device_id = options.device_id.value_or(lab->device_id);
+        s.customer_id = options.customer_id;
+        s.reference_calibration_id = reference_calibration_id;
         s.operator_id = operator_actor.user_id.value_or(lab->operator_id);
         s.model = options.model;
         s.seed = options.seed;
@@ -330,6 +353,15 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
             return id.error();
         }
         run.session_id = *id;
+        if (options.conditions) {
+            store::ConditionsReading reading = *options.conditions;
+            reading.session_id = *id;
+            reading.stage = store::ConditionsStage::start;
+            if (auto recorded = store::record_conditions(db, operator_actor, reading);
+                !recorded) {
+                return recorded.error();
+            }
+        }
     }
     auto report = run_calibration(*bench, db, operator_actor, run.session_id, hooks, control);
     if (!report) {

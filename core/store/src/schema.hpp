@@ -8,5 +8,7 @@ namespace triaxcal::store::detail {
 
 std::span<const std::string_view> schema_v1_statements();
 std::span<const std::string_view> schema_v1_triggers();
+std::span<const std::string_view> schema_v2_statements();
+std::span<const std::string_view> schema_v2_triggers();
 
 } // namespace triaxcal::store::detail

@@ -21,6 +21,13 @@ struct RigFactories {
     std::function<Result<std::unique_ptr<MemsBoard>>(std::shared_ptr<sim::SimulatedRig>)> mems_board;
 };
 
+/// What Rig::create checks before it opens anything: drivers that can work together (a
+/// simulated DAQ or MEMS board needs the simulated fixture), a readable simulation, and the
+/// options a driver needs (a txb-serial board's port and baud rate). For a settings screen:
+/// an error names the instrument and the field to fix.
+Result<bool> check_rig_config(const RigConfig& config,
+                              const QString& source = QStringLiteral("rig configuration"));
+
 class Rig {
 public:
     /// Builds every instrument. An error names the instrument kind, its driver and what failed

@@ -11,6 +11,7 @@
 #include <triaxcal/rig/sim/sim_config.hpp>
 #include <triaxcal/session/plan.hpp>
 #include <triaxcal/session/sequencer.hpp>
+#include <triaxcal/store/conditions.hpp>
 #include <triaxcal/store/database.hpp>
 
 #include <cstdint>
@@ -32,6 +33,18 @@ struct DemoOptions {
     /// Who runs it (the GUI's signed-in user): the session's operator and the audit trail's
     /// actor. Nothing: the demo laboratory's demo operator.
     std::optional<store::Actor> actor;
+
+    // What the desktop wizard chose for a new session (a resumed one keeps its own). Nothing:
+    // the demo laboratory's simulated MEMS, no customer, the simulated reference's certificate,
+    // demo_plan(). On the simulated bench the device record names what is calibrated; the
+    // signals are the simulated sensor's whichever device is chosen.
+    std::optional<std::int64_t> device_id;
+    std::optional<std::int64_t> customer_id;
+    std::optional<std::int64_t> reference_calibration_id;
+    /// Positions on the bench's planes (P0 … P90) at any frequencies in 5 Hz to 3150 Hz.
+    std::optional<CalibrationPlan> plan;
+    /// The environmental conditions read at the start, recorded with the new session.
+    std::optional<store::ConditionsReading> conditions;
 };
 
 /// The plan of the demo: default_calibration_plan(), or with fast its positions at
@@ -63,7 +76,7 @@ struct DemoRun {
 };
 
 /// Finds the demo's unfinished session (same tag, seed, model, fast) or characterises the planes
-/// and creates one, then runs it to its end (or until paused or aborted) on `bench`, or when
+/// the plan mounts (those without a characterisation covering its frequencies) and creates one, then runs it to its end (or until paused or aborted) on `bench`, or when
 /// null on a new simulated rig of demo_sim_config(seed, today).
 Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
                          const SequencerHooks& hooks, SequencerControl& control,
