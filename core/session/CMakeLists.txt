@@ -8,6 +8,7 @@ add_library(triaxcal_session STATIC
     src/point_record.cpp
     src/sequencer.cpp
     src/characterisation.cpp
+    src/calibration_setup.cpp
     src/demo.cpp
     src/evaluation.cpp
     src/result_json.cpp

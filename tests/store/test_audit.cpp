@@ -5,6 +5,7 @@
 #include <triaxcal/store/audit.hpp>
 #include <triaxcal/store/check.hpp>
 #include <triaxcal/store/customers.hpp>
+#include <triaxcal/store/migrations.hpp>
 #include <triaxcal/store/users.hpp>
 
 #include <QCryptographicHash>
@@ -22,6 +23,15 @@ using namespace triaxcal::store;
 using namespace triaxcal::store::testing;
 
 namespace {
+
+/// Audit row n of a database whose schema had one step: the migrations' rows come first, one
+/// per step, so the rows a test writes follow them.
+qint64 audit_row(qint64 n) {
+    return n - 1 + latest_schema_version();
+}
+QString row_sql(const char* sql, qint64 n) {
+    return QString::fromUtf8(sql) + QString::number(audit_row(n));
+}
 
 QJsonObject json(const std::optional<std::string>& text) {
     return text ? QJsonDocument::fromJson(QByteArray::fromStdString(*text)).object()
@@ -177,41 +187,41 @@ private slots:
         Tamperer other(f.path);
         for (QSqlDatabase* c : {&f.db->connection()}) {
             QSqlQuery q(*c);
-            QVERIFY(!q.exec(QStringLiteral("UPDATE audit SET reason = 'x' WHERE id = 2")));
+            QVERIFY(!q.exec(row_sql("UPDATE audit SET reason = 'x' WHERE id = ", 2)));
             QVERIFY(q.lastError().databaseText().contains(QStringLiteral("append-only")));
-            QVERIFY(!q.exec(QStringLiteral("DELETE FROM audit WHERE id = 7")));
+            QVERIFY(!q.exec(row_sql("DELETE FROM audit WHERE id = ", 7)));
             QVERIFY(q.lastError().databaseText().contains(QStringLiteral("append-only")));
         }
         QVERIFY(
             other.exec(QStringLiteral("UPDATE audit SET reason = 'x'")).contains("append-only"));
         QVERIFY(other.exec(QStringLiteral("DELETE FROM audit")).contains("append-only"));
-        QCOMPARE(sql_count(f.db->connection(), "audit"), qint64(7));
+        QCOMPARE(sql_count(f.db->connection(), "audit"), audit_row(7));
         auto report = check(*f.db);
         QVERIFY(report.ok());
         QVERIFY2(report->ok(),
                  report->findings.empty() ? "" : report->findings.front().message.c_str());
-        QCOMPARE(report->audit_rows, std::int64_t(7));
+        QCOMPARE(report->audit_rows, audit_row(7));
     }
 
     void a_tampered_row_is_named_data() {
         QTest::addColumn<QString>("tamper");
         QTest::addColumn<qint64>("named_row");
         QTest::newRow("reason edited")
-            << "UPDATE audit SET reason = 'nothing to see' WHERE id = 4" << qint64(4);
+            << row_sql("UPDATE audit SET reason = 'nothing to see' WHERE id = ", 4) << audit_row(4);
         QTest::newRow("new value edited")
-            << "UPDATE audit SET new_value = replace(new_value, 'Charly', 'Charlie') WHERE id = 6"
-            << qint64(6);
+            << row_sql("UPDATE audit SET new_value = replace(new_value, 'Charly', 'Charlie') WHERE id = ", 6)
+            << audit_row(6);
         QTest::newRow("time edited")
-            << "UPDATE audit SET at = '2020-01-01T00:00:00.000Z' WHERE id = 3" << qint64(3);
+            << row_sql("UPDATE audit SET at = '2020-01-01T00:00:00.000Z' WHERE id = ", 3) << audit_row(3);
         QTest::newRow("user edited")
-            << "UPDATE audit SET user_name = 'someone else' WHERE id = 5" << qint64(5);
+            << row_sql("UPDATE audit SET user_name = 'someone else' WHERE id = ", 5) << audit_row(5);
         QTest::newRow("null made value")
-            << "UPDATE audit SET old_value = '{}' WHERE id = 2" << qint64(2);
+            << row_sql("UPDATE audit SET old_value = '{}' WHERE id = ", 2) << audit_row(2);
         // Recomputing the edited row's hash (below) moves the break to the next row's link.
         QTest::newRow("hash recomputed")
-            << "UPDATE audit SET reason = 'x' WHERE id = 5" << qint64(6);
-        QTest::newRow("row deleted") << "DELETE FROM audit WHERE id = 4" << qint64(5);
-        QTest::newRow("last row deleted") << "DELETE FROM audit WHERE id = 7" << qint64(-1);
+            << row_sql("UPDATE audit SET reason = 'x' WHERE id = ", 5) << audit_row(6);
+        QTest::newRow("row deleted") << row_sql("DELETE FROM audit WHERE id = ", 4) << audit_row(5);
+        QTest::newRow("last row deleted") << row_sql("DELETE FROM audit WHERE id = ", 7) << qint64(-1);
     }
     void a_tampered_row_is_named() {
         QFETCH(QString, tamper);
@@ -224,9 +234,9 @@ private slots:
             QCOMPARE(t.exec(QStringLiteral("DROP TRIGGER audit_refuse_delete")), QString());
             QCOMPARE(t.exec(tamper), QString());
             if (QString::fromLatin1(QTest::currentDataTag()) == QLatin1String("hash recomputed")) {
-                auto rows = list_audit(*f.db, AuditFilter{{}, {}, 4, 1, false});
+                auto rows = list_audit(*f.db, AuditFilter{{}, {}, audit_row(4), 1, false});
                 QVERIFY(rows.ok() && rows->size() == 1);
-                QCOMPARE(t.exec(QStringLiteral("UPDATE audit SET hash = '%1' WHERE id = 5")
+                QCOMPARE(t.exec(row_sql("UPDATE audit SET hash = '%1' WHERE id = ", 5)
                                     .arg(QString::fromStdString(audit_hash(rows->front())))),
                          QString());
             }
@@ -236,7 +246,7 @@ private slots:
             // is that customer 3 is no longer as its last remaining audit row (6) left it.
             auto report = check(*f.db);
             QVERIFY(report.ok());
-            QCOMPARE(report->audit_rows, std::int64_t(6));
+            QCOMPARE(report->audit_rows, audit_row(6));
             QVERIFY(!report->ok());
             bool found = false;
             for (const Finding& finding : report->findings) {
@@ -244,7 +254,7 @@ private slots:
                 if (finding.code == "data_changed") {
                     QCOMPARE(QString::fromStdString(finding.table), QStringLiteral("customers"));
                     QCOMPARE(finding.row_id, std::optional<std::int64_t>(3));
-                    QVERIFY2(finding.message.find("audit row 6") != std::string::npos,
+                    QVERIFY2(finding.message.find("audit row " + std::to_string(audit_row(6))) != std::string::npos,
                              finding.message.c_str());
                     found = true;
                 }
@@ -318,14 +328,14 @@ private slots:
         auto id = append_audit(*db, tester("operator resumed the session"), "session_resumed",
                                "sessions", 4, std::nullopt, std::string(R"({"at_point":14})"));
         QVERIFY(id.ok());
-        QCOMPARE(*id, std::int64_t(2));
+        QCOMPARE(*id, audit_row(2));
         auto bad =
             append_audit(*db, tester(), "x", "sessions", 4, std::nullopt, std::string("{oops"));
         QVERIFY(!bad.ok());
         QVERIFY(bad.error().message.find("not JSON") != std::string::npos);
         auto chain = verify_audit_chain(db->connection());
         QVERIFY(chain.ok());
-        QCOMPARE(chain->rows, std::int64_t(2));
+        QCOMPARE(chain->rows, audit_row(2));
         QVERIFY(chain->problems.empty());
     }
 };

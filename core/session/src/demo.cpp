@@ -2,6 +2,7 @@
 #include "sequencer_common.hpp"
 
 #include <triaxcal/rig/sim/physics.hpp>
+#include <triaxcal/session/calibration_setup.hpp>
 #include <triaxcal/session/demo.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/laboratory.hpp>
@@ -321,47 +322,23 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
             characterisation[p.id] = **usable;
             ++plane_index;
         }
-        store::NewSession s;
-        s.device_id = options.device_id.value_or(lab->device_id);
-        s.customer_id = options.customer_id;
-        s.reference_calibration_id = reference_calibration_id;
-        s.operator_id = operator_actor.user_id.value_or(lab->operator_id);
-        s.model = options.model;
-        s.seed = options.seed;
-        s.max_attempts = plan.rules.max_attempts;
-        QJsonObject plan_json = to_json(plan);
-        plan_json.insert(QStringLiteral("demo"), demo_tag(options));
-        s.plan_json = QJsonDocument(plan_json).toJson(QJsonDocument::Compact).toStdString();
-        s.rig_config_json =
-            QJsonDocument(rig::to_json(rig_config)).toJson(QJsonDocument::Compact).toStdString();
-        auto budget = store::get_budget_defaults(db);
-        if (!budget) {
-            return budget.error();
-        }
-        s.budget_defaults_json = store::budget_defaults_to_json(*budget);
-        s.frequencies_hz = plan.frequencies_hz;
-        for (const auto& p : plan.positions) {
-            auto axes = engine::parse_axis_permutation(p.axes);
-            if (!axes) {
-                return axes.error();
-            }
-            s.positions.push_back({lab->planes.at(p.plane_id), p.rotation_deg, *axes,
-                                   characterisation.at(p.plane_id)});
-        }
-        auto id = store::create_session(db, operator_actor, s);
+        CalibrationRequest request;
+        request.device_id = options.device_id.value_or(lab->device_id);
+        request.customer_id = options.customer_id;
+        request.reference_calibration_id = reference_calibration_id;
+        request.operator_id = operator_actor.user_id.value_or(lab->operator_id);
+        request.plan = plan;
+        request.model = options.model;
+        request.seed = options.seed;
+        request.rig_config = rig_config;
+        request.characterisations = characterisation;
+        request.plan_extra.insert(QStringLiteral("demo"), demo_tag(options));
+        request.conditions = options.conditions;
+        auto id = create_calibration_session(db, operator_actor, request);
         if (!id) {
             return id.error();
         }
         run.session_id = *id;
-        if (options.conditions) {
-            store::ConditionsReading reading = *options.conditions;
-            reading.session_id = *id;
-            reading.stage = store::ConditionsStage::start;
-            if (auto recorded = store::record_conditions(db, operator_actor, reading);
-                !recorded) {
-                return recorded.error();
-            }
-        }
     }
     auto report = run_calibration(*bench, db, operator_actor, run.session_id, hooks, control);
     if (!report) {
