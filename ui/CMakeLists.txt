@@ -5,6 +5,7 @@
 add_library(triaxcal_ui STATIC
     # Shell: context, window, navigation
     include/triaxcal/ui/app_context.hpp
+    src/app_context.cpp
     include/triaxcal/ui/main_window.hpp
     src/main_window.cpp
     include/triaxcal/ui/language.hpp
@@ -19,10 +20,20 @@ add_library(triaxcal_ui STATIC
     src/calibration_runner.cpp
     src/home_page.cpp
     src/calibrate_page.cpp
+    src/plan_editor.cpp
     src/mounting_view.cpp
     src/live_plots.cpp
     # Review
     src/results_page.cpp
+    src/results_export.cpp
+    src/results_positions_tab.cpp
+    src/results_gum_mc_tab.cpp
+    src/results_comparison_tab.cpp
+    # Planes: library, plots, guided characterisation
+    src/planes_page.cpp
+    src/plane_plots.cpp
+    src/characterisation_wizard.cpp
+    src/aim_view.cpp
     # Records: reference sensors, devices and customers
     src/references_page.cpp
     src/devices_page.cpp

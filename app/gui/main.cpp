@@ -11,7 +11,6 @@
 #include <QDir>
 #include <QMessageBox>
 #include <QStandardPaths>
-#include <QTranslator>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -20,8 +19,7 @@ int main(int argc, char** argv) {
     QApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));
 
     // The language chosen in Settings (or the system's), before any window is made.
-    QTranslator translator;
-    triaxcal::ui::apply_language(app, translator, triaxcal::ui::chosen_language());
+    triaxcal::ui::use_language(triaxcal::ui::chosen_language());
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate(
@@ -49,8 +47,16 @@ int main(int argc, char** argv) {
                 .arg(path, QString::fromStdString(db.error().message)));
         return 1;
     }
-    triaxcal::rig::RigConfig rig; // every instrument simulated: the default without hardware
-    triaxcal::ui::AppContext context(*db, path, rig);
+    // The bench saved under Settings; every instrument simulated when none was saved.
+    auto rig = triaxcal::ui::stored_rig_config(*db);
+    if (!rig) {
+        QMessageBox::warning(
+            nullptr, QApplication::translate("main", "TriaxCal"),
+            QApplication::translate("main", "The saved bench cannot be used, so the simulated "
+                                            "rig is used instead; correct it under Settings.\n%1")
+                .arg(QString::fromStdString(rig.error().message)));
+    }
+    triaxcal::ui::AppContext context(*db, path, rig ? *rig : triaxcal::rig::RigConfig{});
     context.set_fast_sweep(parser.isSet(QStringLiteral("short-sweep")));
     triaxcal::ui::MainWindow window(context);
     window.show();

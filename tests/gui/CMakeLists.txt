@@ -26,3 +26,14 @@ set_tests_properties(test_gui_screenshots PROPERTIES LABELS "gui;slow" TIMEOUT 9
 triaxcal_add_test(NAME test_gui_records SOURCES test_gui_records.cpp
     LIBS triaxcal_ui Qt6::Widgets LABELS gui)
 target_include_directories(test_gui_records PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The results review against the evaluation: two fast demo calibrations of one device.
+triaxcal_add_test(NAME test_gui_results SOURCES test_gui_results.cpp
+    LIBS triaxcal_ui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 LABELS "gui;slow" TIMEOUT 900)
+target_include_directories(test_gui_results PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+triaxcal_add_test(NAME test_gui_wizard SOURCES test_gui_wizard.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS "gui;slow" TIMEOUT 1200)
+target_include_directories(test_gui_wizard PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The planes screen: characterisation by clicks, library, overlaid plots, withdrawal, export.
+triaxcal_add_test(NAME test_gui_planes SOURCES test_gui_planes.cpp
+    LIBS triaxcal_ui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 LABELS gui TIMEOUT 1500)
+target_include_directories(test_gui_planes PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)

@@ -7,12 +7,14 @@
 // scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
 // the window's size and more than a few hundred colours (text, plots), not an empty frame.
 #include "calibrate_page.hpp"
+#include "planes_page.hpp"
 #include "calibration_runner.hpp"
 #include "results_page.hpp"
 
 #include <triaxcal/session/auth.hpp>
 #include <triaxcal/session/demo.hpp>
 #include <triaxcal/store/laboratory.hpp>
+#include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
 #include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
@@ -26,9 +28,9 @@
 #include <QSet>
 #include <QStackedWidget>
 #include <QTabWidget>
+#include <QToolButton>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QTranslator>
 
 using namespace triaxcal;
 
@@ -73,8 +75,7 @@ private slots:
     }
     void every_main_screen() {
         QFETCH(QString, language);
-        QTranslator translator;
-        QVERIFY(ui::apply_language(*QCoreApplication::instance(), translator, language));
+        QVERIFY(ui::use_language(language));
         suffix = language == QLatin1String("en") ? QString() : QStringLiteral("_") + language;
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
@@ -122,7 +123,12 @@ private slots:
         shoot(window, QStringLiteral("home"));
 
         window.show_screen(ui::MainWindow::Screen::calibrate);
+        // The plan's positions and frequencies shown, as when making a plan of one's own.
+        auto* customise = window.findChild<QToolButton*>(QStringLiteral("customisePlanButton"));
+        QVERIFY(customise);
+        customise->setChecked(true);
         shoot(window, QStringLiteral("calibrate_setup"));
+        customise->setChecked(false);
 
         // The sweep screen as it looks mid-run: a mounting prompt, progress, live plots.
         auto* page = window.findChild<ui::CalibratePage*>();
@@ -172,21 +178,39 @@ private slots:
         auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("resultsTabs"));
         QVERIFY(tabs);
         const QStringList names{QStringLiteral("results_sensitivities"),
-                                QStringLiteral("results_matrix"), QStringLiteral("results_budget")};
+                                QStringLiteral("results_matrix"), QStringLiteral("results_budget"),
+                                QStringLiteral("results_positions"), QStringLiteral("results_gum_mc"),
+                                QStringLiteral("results_comparison")};
         for (int t = 0; t < tabs->count(); ++t) {
             tabs->setCurrentIndex(t);
             shoot(window, names.value(t, QStringLiteral("results_%1").arg(t)));
         }
         window.show_screen(ui::MainWindow::Screen::references);
         shoot(window, QStringLiteral("references"));
+        // The plane library with every characterised plane overlaid, and the guided
+        // characterisation's first step.
+        window.show_screen(ui::MainWindow::Screen::planes);
+        auto* planes = window.findChild<ui::PlanesPage*>();
+        QVERIFY(planes);
+        auto plane_list = store::list_planes(*db);
+        QVERIFY(plane_list && plane_list->size() == 6);
+        for (const auto& plane : *plane_list) {
+            if (plane.tilt_deg > 0.0 && plane.tilt_deg < 90.0) {
+                QVERIFY(planes->set_plane_overlaid(plane.id, true));
+            }
+        }
+        planes->select_plane(plane_list->at(2).id);
+        shoot(window, QStringLiteral("planes_library"));
+        planes->show_tab(ui::PlanesPage::CharacteriseTab);
+        shoot(window, QStringLiteral("planes_characterise"));
+        planes->show_tab(ui::PlanesPage::LibraryTab);
         window.show_screen(ui::MainWindow::Screen::devices);
         shoot(window, QStringLiteral("devices"));
         window.show_screen(ui::MainWindow::Screen::users);
         shoot(window, QStringLiteral("users"));
         window.show_screen(ui::MainWindow::Screen::settings);
         shoot(window, QStringLiteral("settings"));
-        QVERIFY(
-            ui::apply_language(*QCoreApplication::instance(), translator, QStringLiteral("en")));
+        QVERIFY(ui::use_language(QStringLiteral("en")));
     }
 };
 

@@ -3,9 +3,12 @@
 
 #include "live_plots.hpp"
 #include "mounting_view.hpp"
+#include "plan_editor.hpp"
 
 #include <triaxcal/rig/rig.hpp>
+#include <triaxcal/session/calibration_setup.hpp>
 #include <triaxcal/session/demo.hpp>
+#include <triaxcal/store/conditions.hpp>
 #include <triaxcal/store/customers.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/reference_sensors.hpp>
@@ -23,6 +26,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QUuid>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -72,6 +76,35 @@ CalibrationRunner::Job resume_job(std::int64_t id, store::Actor actor) {
     };
 }
 
+/// Creates the session the operator set up, then runs it as a resumed one would be run: on a
+/// bench built from the rig configuration stored with it.
+CalibrationRunner::Job new_session_job(session::CalibrationRequest request, store::Actor actor) {
+    return [request, actor](store::Database& db, const session::SequencerHooks& hooks,
+                            session::SequencerControl& control) -> Result<session::DemoRun> {
+        auto id = session::create_calibration_session(db, actor, request);
+        if (!id) {
+            return id.error();
+        }
+        auto run = resume_job(*id, actor)(db, hooks, control);
+        if (run) {
+            run->resumed = false;
+        }
+        return run;
+    };
+}
+
+/// Whether every instrument of the bench is simulated: the demonstration bench, on which the
+/// wizard also enters the simulated laboratory and characterises the planes it needs.
+bool all_simulated(const rig::RigConfig& bench) {
+    for (const rig::BackendConfig* b :
+         {&bench.exciter, &bench.daq, &bench.vibrometer, &bench.mems_board, &bench.fixture}) {
+        if (b->driver != "simulated") {
+            return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
@@ -95,10 +128,7 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     customer_->setObjectName(QStringLiteral("customerCombo"));
     reference_ = new QComboBox(setup);
     reference_->setObjectName(QStringLiteral("referenceCombo"));
-    plan_ = new QComboBox(setup);
-    plan_->setObjectName(QStringLiteral("planCombo"));
-    plan_->addItem(tr("Full sweep: six planes, ω = 0° and 45°, 29 frequencies 5 Hz to 3150 Hz"));
-    plan_->addItem(tr("Short sweep: six planes, ω = 0° and 45°, 10, 80, 630 and 2500 Hz"));
+    plan_ = new PlanEditor(context_, setup);
     temperature_ = new QDoubleSpinBox(setup);
     temperature_->setObjectName(QStringLiteral("temperatureSpin"));
     temperature_->setRange(10.0, 40.0);
@@ -189,7 +219,28 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     resume_->setObjectName(QStringLiteral("resumeButton"));
     auto* again = new QPushButton(tr("&New calibration"), done);
     again->setObjectName(QStringLiteral("newCalibrationButton"));
+    auto* end_box = new QGroupBox(tr("Environmental conditions at the end"), done);
+    auto* end_form = new QFormLayout(end_box);
+    end_temperature_ = new QDoubleSpinBox(end_box);
+    end_temperature_->setObjectName(QStringLiteral("endTemperatureSpin"));
+    end_temperature_->setRange(10.0, 40.0);
+    end_temperature_->setDecimals(1);
+    end_temperature_->setSuffix(tr(" °C"));
+    end_humidity_ = new QDoubleSpinBox(end_box);
+    end_humidity_->setObjectName(QStringLiteral("endHumiditySpin"));
+    end_humidity_->setRange(0.0, 100.0);
+    end_humidity_->setDecimals(0);
+    end_humidity_->setSuffix(tr(" %RH"));
+    record_end_ = new QPushButton(tr("Record the &conditions"), end_box);
+    record_end_->setObjectName(QStringLiteral("recordEndConditionsButton"));
+    end_message_ = new QLabel(end_box);
+    end_message_->setObjectName(QStringLiteral("endConditionsMessage"));
+    end_message_->setWordWrap(true);
+    end_form->addRow(tr("T&emperature:"), end_temperature_);
+    end_form->addRow(tr("H&umidity:"), end_humidity_);
+    end_form->addRow(record_end_, end_message_);
     done_layout->addWidget(outcome_);
+    done_layout->addWidget(end_box);
     done_layout->addWidget(show_results_, 0, Qt::AlignLeft);
     done_layout->addWidget(resume_, 0, Qt::AlignLeft);
     done_layout->addWidget(again, 0, Qt::AlignLeft);
@@ -243,6 +294,9 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     });
     connect(runner_, &CalibrationRunner::finished, this, &CalibratePage::on_finished);
     connect(reference_, &QComboBox::currentIndexChanged, this, &CalibratePage::check_reference);
+    connect(plan_, &PlanEditor::planChanged, this, &CalibratePage::check_can_start);
+    connect(device_, &QComboBox::currentIndexChanged, this, &CalibratePage::check_can_start);
+    connect(record_end_, &QPushButton::clicked, this, &CalibratePage::record_end_conditions);
     refresh();
 }
 
@@ -250,14 +304,47 @@ bool CalibratePage::running() const {
     return runner_->running();
 }
 
+namespace {
+constexpr int days_left_role = Qt::UserRole + 1;
+}
+
 void CalibratePage::check_reference() {
-    reference_overdue_ = reference_->count() > 0 && reference_->currentData().toInt() < 0;
-    start_->setEnabled(!reference_overdue_);
-    setup_message_->setText(reference_overdue_
-                                ? tr("This reference sensor is past its due date: have it "
-                                     "recalibrated and enter its new certificate under "
-                                     "Reference sensors, or choose another.")
-                                : QString());
+    reference_overdue_ =
+        reference_->count() > 0 && reference_->currentData(days_left_role).toInt() < 0;
+    check_can_start();
+}
+
+void CalibratePage::check_can_start() {
+    // With real instruments the records must exist already: the device, the reference's
+    // certificate, and (checked when the session starts) characterised planes.
+    const bool simulated = all_simulated(context_.rig_config());
+    const bool records = simulated || (device_->currentData().isValid() &&
+                                       reference_->currentData().isValid());
+    start_->setEnabled(records && !reference_overdue_ && plan_->valid());
+    if (!records) {
+        setup_message_->setText(tr("With real instruments, choose a device and a reference "
+                                   "sensor entered under Devices and customers and Reference "
+                                   "sensors."));
+    } else if (reference_overdue_) {
+        setup_message_->setText(tr("This reference sensor is past its due date: have it "
+                                   "recalibrated and enter its new certificate under "
+                                   "Reference sensors, or choose another."));
+    } else {
+        setup_message_->clear();
+    }
+}
+
+void CalibratePage::record_end_conditions() {
+    store::ConditionsReading reading;
+    reading.session_id = session_id_;
+    reading.stage = store::ConditionsStage::end;
+    reading.temperature_c = end_temperature_->value();
+    reading.relative_humidity_percent = end_humidity_->value();
+    auto id = store::record_conditions(context_.db(), context_.actor("conditions at the end"),
+                                       reading);
+    end_message_->setText(id ? tr("Recorded.")
+                             : tr("Not recorded: %1").arg(q(id.error().message)));
+    record_end_->setEnabled(!id);
 }
 
 void CalibratePage::refresh() {
@@ -288,21 +375,19 @@ void CalibratePage::refresh() {
     for (const auto& r : due ? *due : std::vector<store::ReferenceDue>{}) {
         const QString when = r.due_on ? tr("due %1").arg(q(*r.due_on)) : tr("no calibration");
         reference_->addItem(q(r.sensor.model + " " + r.sensor.serial) + " — " + when,
-                            QVariant::fromValue(r.days_left.value_or(-1)));
+                            r.calibration_id ? QVariant::fromValue(*r.calibration_id)
+                                             : QVariant());
+        reference_->setItemData(reference_->count() - 1,
+                                QVariant::fromValue(r.days_left.value_or(-1)), days_left_role);
     }
     if (reference_->count() == 0) {
         reference_->addItem(tr("%1 %2 (the simulated reference, entered at start)")
-                                .arg(q(sim.reference.model), q(sim.reference.serial)),
-                            QVariant::fromValue(365));
+                                .arg(q(sim.reference.model), q(sim.reference.serial)));
+        reference_->setItemData(0, QVariant::fromValue(365), days_left_role);
     }
+    plan_->refresh();
+    plan_->choose(context_.fast_sweep() ? 1 : 0);
     check_reference();
-    plan_->setCurrentIndex(context_.fast_sweep() ? 1 : 0);
-    if (!context_.rig_config().uses_simulation()) {
-        start_->setEnabled(false);
-        setup_message_->setText(tr("Calibrations with real instruments need a plan of your own "
-                                   "positions and frequencies, which this version cannot edit "
-                                   "yet; use the simulated rig under Settings."));
-    }
 }
 
 void CalibratePage::start() {
@@ -311,12 +396,47 @@ void CalibratePage::start() {
     }
     session::DemoOptions options;
     options.seed = 1;
-    options.fast = plan_->currentIndex() == 1;
-    options.tag = "gui";
+    // A new session each time (the tag is never reused); an interrupted one is continued from
+    // Home or from step 3, by its id.
+    options.tag = "gui " + QUuid::createUuid().toString(QUuid::WithoutBraces).toStdString();
     options.actor = context_.actor("calibration from the desktop application");
+    if (device_->currentData().isValid()) {
+        options.device_id = device_->currentData().toLongLong();
+    }
+    if (customer_->currentData().isValid()) {
+        options.customer_id = customer_->currentData().toLongLong();
+    }
+    if (reference_->currentData().isValid()) {
+        options.reference_calibration_id = reference_->currentData().toLongLong();
+    }
+    options.plan = plan_->plan();
+    store::ConditionsReading conditions;
+    conditions.temperature_c = temperature_->value();
+    conditions.relative_humidity_percent = humidity_->value();
+    options.conditions = conditions;
+    end_temperature_->setValue(temperature_->value());
+    end_humidity_->setValue(humidity_->value());
+    record_end_->setEnabled(true);
+    end_message_->clear();
     log_->clear();
     log_->addItem(
         tr("Environment: %1 °C, %2 %RH").arg(temperature_->value()).arg(humidity_->value()));
+    if (!all_simulated(context_.rig_config())) {
+        if (!options.device_id || !options.reference_calibration_id) {
+            return; // check_can_start says what is missing
+        }
+        session::CalibrationRequest request;
+        request.device_id = *options.device_id;
+        request.customer_id = options.customer_id;
+        request.reference_calibration_id = *options.reference_calibration_id;
+        request.operator_id = context_.user() ? context_.user()->id : 0;
+        request.plan = *options.plan;
+        request.rig_config = context_.rig_config();
+        request.conditions = options.conditions;
+        log_->addItem(tr("On the bench configured under Settings"));
+        start_job(new_session_job(std::move(request), *options.actor));
+        return;
+    }
     start_job([options](store::Database& db, const session::SequencerHooks& hooks,
                         session::SequencerControl& control) {
         return session::run_demo(db, options, hooks, control);
@@ -381,6 +501,7 @@ void CalibratePage::on_progress(const session::Progress& p) {
 void CalibratePage::on_finished(const RunEnd& end) {
     set_running_controls(false);
     session_id_ = end.session_id;
+    record_end_->parentWidget()->setVisible(session_id_ != 0);
     evaluation_ = end.evaluation;
     show_results_->setVisible(static_cast<bool>(evaluation_));
     resume_->setVisible(end.ok && end.outcome == session::RunOutcome::paused);

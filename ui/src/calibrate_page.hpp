@@ -28,6 +28,7 @@ namespace triaxcal::ui {
 
 class LivePlots;
 class MountingView;
+class PlanEditor;
 
 class CalibratePage : public QWidget {
     Q_OBJECT
@@ -54,6 +55,8 @@ private:
     void on_finished(const RunEnd& end);
     void set_running_controls(bool running);
     void check_reference();
+    void check_can_start();
+    void record_end_conditions();
 
     AppContext& context_;
     CalibrationRunner* runner_ = nullptr;
@@ -62,7 +65,7 @@ private:
     QComboBox* device_ = nullptr;
     QComboBox* customer_ = nullptr;
     QComboBox* reference_ = nullptr;
-    QComboBox* plan_ = nullptr;
+    PlanEditor* plan_ = nullptr;
     QDoubleSpinBox* temperature_ = nullptr;
     QDoubleSpinBox* humidity_ = nullptr;
     QLabel* setup_message_ = nullptr;
@@ -82,6 +85,10 @@ private:
     QLabel* outcome_ = nullptr;
     QPushButton* show_results_ = nullptr;
     QPushButton* resume_ = nullptr;
+    QDoubleSpinBox* end_temperature_ = nullptr;
+    QDoubleSpinBox* end_humidity_ = nullptr;
+    QPushButton* record_end_ = nullptr;
+    QLabel* end_message_ = nullptr;
     std::shared_ptr<const session::SessionEvaluation> evaluation_;
     std::int64_t session_id_ = 0;
     bool reference_overdue_ = false;

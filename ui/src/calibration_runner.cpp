@@ -121,8 +121,7 @@ CalibrationRunner::~CalibrationRunner() {
     }
 }
 
-bool CalibrationRunner::start(Job job, store::Actor actor, bool evaluate,
-                              session::EvaluationOptions evaluation) {
+bool CalibrationRunner::begin_job() {
     if (running_) {
         return false;
     }
@@ -131,14 +130,29 @@ bool CalibrationRunner::start(Job job, store::Actor actor, bool evaluate,
     }
     running_ = true;
     control_ = std::make_unique<session::SequencerControl>();
-    {
-        std::lock_guard lock(mutex_);
-        answer_.reset();
-        abort_prompt_ = false;
+    std::lock_guard lock(mutex_);
+    answer_.reset();
+    abort_prompt_ = false;
+    held_ = false;
+    return true;
+}
+
+bool CalibrationRunner::start(Job job, store::Actor actor, bool evaluate,
+                              session::EvaluationOptions evaluation) {
+    if (!begin_job()) {
+        return false;
     }
     worker_ = std::thread(
         [this, job = std::move(job), actor = std::move(actor), evaluate,
          evaluation = std::move(evaluation)] { run(job, actor, evaluate, evaluation); });
+    return true;
+}
+
+bool CalibrationRunner::start_characterisation(CharacterisationJob job) {
+    if (!begin_job()) {
+        return false;
+    }
+    worker_ = std::thread([this, job = std::move(job)] { run_characterisation(job); });
     return true;
 }
 
@@ -155,6 +169,27 @@ void CalibrationRunner::request_abort() {
     std::lock_guard lock(mutex_);
     abort_prompt_ = true;
     answered_.notify_all();
+}
+
+void CalibrationRunner::resume_held() {
+    std::lock_guard lock(mutex_);
+    held_ = false;
+    answered_.notify_all();
+}
+
+void CalibrationRunner::hold() {
+    {
+        std::lock_guard lock(mutex_);
+        if (abort_prompt_) {
+            return;
+        }
+        held_ = true;
+    }
+    QMetaObject::invokeMethod(
+        this, [this] { emit held(); }, Qt::QueuedConnection);
+    std::unique_lock lock(mutex_);
+    answered_.wait(lock, [this] { return !held_ || abort_prompt_; });
+    held_ = false;
 }
 
 void CalibrationRunner::answer_prompt(bool done) {
@@ -175,32 +210,29 @@ bool CalibrationRunner::wait_for_answer(const session::Prompt& prompt) {
     return answer_.value_or(false) && !abort_prompt_;
 }
 
-void CalibrationRunner::run(Job job, store::Actor actor, bool evaluate,
-                            session::EvaluationOptions evaluation) {
-    RunEnd end;
-    const auto report_end = [this, &end] {
-        QMetaObject::invokeMethod(
-            this,
-            [this, end] {
-                running_ = false;
-                emit finished(end);
-            },
-            Qt::QueuedConnection);
-    };
-    auto db = store::Database::open(database_path_);
-    if (!db) {
-        end.error = tr("The database %1 cannot be opened: %2")
-                        .arg(database_path_, QString::fromStdString(db.error().message));
-        report_end();
-        return;
-    }
+void CalibrationRunner::report_end(RunEnd end) {
+    QMetaObject::invokeMethod(
+        this,
+        [this, end = std::move(end)] {
+            running_ = false;
+            emit finished(end);
+        },
+        Qt::QueuedConnection);
+}
+
+session::SequencerHooks CalibrationRunner::make_hooks(bool hold_on_pause) {
     session::SequencerHooks hooks;
     hooks.confirm = [this](const session::Prompt& p) {
         return wait_for_answer(p);
     };
-    hooks.progress = [this](const session::Progress& p) {
+    hooks.progress = [this, hold_on_pause](const session::Progress& p) {
         QMetaObject::invokeMethod(
             this, [this, p] { emit progressed(p); }, Qt::QueuedConnection);
+        // Called before each point: the one moment a characterisation can wait without losing
+        // a measurement.
+        if (hold_on_pause && control_->pause_requested.exchange(false)) {
+            hold();
+        }
     };
     hooks.message = [this](const std::string& line) {
         const QString text = QString::fromStdString(line);
@@ -213,10 +245,24 @@ void CalibrationRunner::run(Job job, store::Actor actor, bool evaluate,
             this, [this, view = std::move(view)] { emit pointRecorded(view); },
             Qt::QueuedConnection);
     };
+    return hooks;
+}
+
+void CalibrationRunner::run(Job job, store::Actor actor, bool evaluate,
+                            session::EvaluationOptions evaluation) {
+    RunEnd end;
+    auto db = store::Database::open(database_path_);
+    if (!db) {
+        end.error = tr("The database %1 cannot be opened: %2")
+                        .arg(database_path_, QString::fromStdString(db.error().message));
+        report_end(std::move(end));
+        return;
+    }
+    const session::SequencerHooks hooks = make_hooks(false);
     auto ran = job(*db, hooks, *control_);
     if (!ran) {
         end.error = QString::fromStdString(ran.error().message);
-        report_end();
+        report_end(std::move(end));
         return;
     }
     end.ok = true;
@@ -243,7 +289,40 @@ void CalibrationRunner::run(Job job, store::Actor actor, bool evaluate,
                 std::make_shared<const session::SessionEvaluation>(std::move(*evaluated));
         }
     }
-    report_end();
+    report_end(std::move(end));
+}
+
+void CalibrationRunner::run_characterisation(CharacterisationJob job) {
+    RunEnd end;
+    auto db = store::Database::open(database_path_);
+    if (!db) {
+        end.error = tr("The database %1 cannot be opened: %2")
+                        .arg(database_path_, QString::fromStdString(db.error().message));
+        report_end(std::move(end));
+        return;
+    }
+    session::SequencerHooks hooks = make_hooks(true);
+    bool declined = false; // worker thread only
+    hooks.confirm = [this, &declined](const session::Prompt& p) {
+        const bool done = wait_for_answer(p);
+        declined = declined || !done;
+        return done;
+    };
+    auto ran = job(*db, hooks, *control_);
+    if (ran) {
+        end.ok = true;
+        end.outcome = session::RunOutcome::completed;
+        end.characterisation_id = ran->characterisation_id;
+    } else if (control_->abort.stop_requested() || declined) {
+        // Stopped on purpose: not an error, and nothing was stored.
+        end.ok = true;
+        end.outcome = control_->abort.stop_requested() ? session::RunOutcome::aborted
+                                                       : session::RunOutcome::paused;
+        end.reason = QString::fromStdString(ran.error().message);
+    } else {
+        end.error = QString::fromStdString(ran.error().message);
+    }
+    report_end(std::move(end));
 }
 
 } // namespace triaxcal::ui

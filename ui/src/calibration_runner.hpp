@@ -4,6 +4,10 @@
 // what the live plots draw, prepared on the worker so the GUI thread only paints), and the end.
 // Pause and abort are requests the sequencer takes up between points (abort stops the
 // instruments at once). Destroying the runner aborts a running job and waits for it.
+//
+// It also runs plane characterisations (start_characterisation), which share the prompts,
+// progress and abort; their sequencer cannot pause (nothing of a characterisation is stored
+// until its last point), so the runner holds such a sweep before its next point instead.
 #pragma once
 
 #include <triaxcal/session/demo.hpp>
@@ -49,6 +53,9 @@ struct RunEnd {
     session::RunOutcome outcome = session::RunOutcome::completed;
     QString reason; ///< why it paused, was aborted or failed
     std::shared_ptr<const session::SessionEvaluation> evaluation; ///< completed sessions only
+    /// Plane characterisations: the one stored (outcome completed), or 0. Aborted: outcome
+    /// aborted; a prompt answered "not now": outcome paused. Neither stores anything.
+    std::int64_t characterisation_id = 0;
 };
 
 class CalibrationRunner : public QObject {
@@ -59,6 +66,10 @@ public:
     using Job = std::function<Result<session::DemoRun>(
         store::Database&, const session::SequencerHooks&, session::SequencerControl&)>;
 
+    /// A plane characterisation job, run the same way.
+    using CharacterisationJob = std::function<Result<session::CharacterisationReport>(
+        store::Database&, const session::SequencerHooks&, session::SequencerControl&)>;
+
     explicit CalibrationRunner(QString database_path, QObject* parent = nullptr);
     ~CalibrationRunner() override;
 
@@ -66,9 +77,14 @@ public:
     /// saved as a result revision by `actor`. Returns false when a job is already running.
     bool start(Job job, store::Actor actor, bool evaluate,
                session::EvaluationOptions evaluation = {});
+    /// Starts a plane characterisation; request_pause() holds it before its next point (held)
+    /// until resume_held(). Returns false when a job is already running.
+    bool start_characterisation(CharacterisationJob job);
     bool running() const { return running_; }
 
     void request_pause();
+    /// Lets a held characterisation go on.
+    void resume_held();
     void request_abort();
     /// The operator's answer to the last prompt: done (true) or not now (false: pauses).
     void answer_prompt(bool done);
@@ -80,10 +96,17 @@ signals:
     void pointRecorded(const triaxcal::ui::PointView& point);
     void evaluating(double frequency_hz, int index, int count);
     void finished(const triaxcal::ui::RunEnd& end);
+    /// A characterisation is held before its next point (after request_pause()).
+    void held();
 
 private:
+    bool begin_job();
     void run(Job job, store::Actor actor, bool evaluate, session::EvaluationOptions evaluation);
+    void run_characterisation(CharacterisationJob job);
+    session::SequencerHooks make_hooks(bool hold_on_pause);
+    void report_end(RunEnd end);
     bool wait_for_answer(const session::Prompt& prompt);
+    void hold();
 
     QString database_path_;
     std::thread worker_;
@@ -93,6 +116,7 @@ private:
     std::condition_variable answered_;
     std::optional<bool> answer_;
     bool abort_prompt_ = false;
+    bool held_ = false;
 };
 
 /// The live plots' view of a recorded point (exposed for tests).

@@ -1,8 +1,10 @@
 // The application window (main_window.hpp).
 #include "calibrate_page.hpp"
+#include "characterisation_wizard.hpp"
 #include "devices_page.hpp"
 #include "first_start_page.hpp"
 #include "home_page.hpp"
+#include "planes_page.hpp"
 #include "references_page.hpp"
 #include "results_page.hpp"
 #include "settings_page.hpp"
@@ -10,6 +12,7 @@
 #include "users_page.hpp"
 
 #include <triaxcal/store/users.hpp>
+#include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
 #include <QCloseEvent>
@@ -19,6 +22,7 @@
 #include <QMenuBar>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTimer>
 
 namespace triaxcal::ui {
 
@@ -29,9 +33,16 @@ enum OuterPage { sign_in_index = 0, first_start_index = 1, application_index = 2
 MainWindow::MainWindow(AppContext& context, QWidget* parent)
     : QMainWindow(parent), context_(context) {
     setObjectName(QStringLiteral("mainWindow"));
+    build();
+    auto users_list = store::list_users(context_.db());
+    outer_->setCurrentIndex(users_list && users_list->empty() ? first_start_index : sign_in_index);
+    resize(1280, 860);
+}
+
+void MainWindow::build() {
     setWindowTitle(tr("TriaxCal"));
     outer_ = new QStackedWidget(this);
-    setCentralWidget(outer_);
+    setCentralWidget(outer_); // deletes the screens of the language before, if any
 
     auto* sign_in = new SignInPage(context_);
     auto* first_start = new FirstStartPage(context_);
@@ -43,24 +54,28 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
     navigation_ = new QListWidget(application);
     navigation_->setObjectName(QStringLiteral("navigation"));
     navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Reference sensors"),
-                           tr("Devices and customers"), tr("Users"), tr("Settings")});
+                           tr("Planes"), tr("Devices and customers"), tr("Users"), tr("Settings")});
     navigation_->setMaximumWidth(navigation_->sizeHintForColumn(0) + 32);
     screens_ = new QStackedWidget(application);
     home_ = new HomePage(context_, screens_);
     calibrate_ = new CalibratePage(context_, screens_);
     results_ = new ResultsPage(context_, screens_);
+    planes_ = new PlanesPage(context_, screens_);
     auto* users = new UsersPage(context_);
+    auto* settings = new SettingsPage(context_);
     screens_->addWidget(home_);
     screens_->addWidget(calibrate_);
     screens_->addWidget(results_);
     screens_->addWidget(new ReferencesPage(context_));
+    screens_->addWidget(planes_);
     screens_->addWidget(new DevicesPage(context_));
     screens_->addWidget(users);
-    screens_->addWidget(new SettingsPage(context_));
+    screens_->addWidget(settings);
     layout->addWidget(navigation_);
     layout->addWidget(screens_, 1);
     outer_->addWidget(application);
 
+    menuBar()->clear();
     auto* session_menu = menuBar()->addMenu(tr("&Session"));
     session_menu->addAction(tr("Sign &out"), this, &MainWindow::sign_out);
     session_menu->addAction(tr("&Quit"), this, &QWidget::close);
@@ -71,6 +86,8 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
             calibrate_->refresh();
         } else if (row == 0) {
             home_->refresh();
+        } else if (row == static_cast<int>(Screen::planes)) {
+            planes_->refresh();
         }
     });
     connect(sign_in, &SignInPage::signedIn, this, &MainWindow::signed_in);
@@ -90,10 +107,46 @@ MainWindow::MainWindow(AppContext& context, QWidget* parent)
                 results_->show_evaluation(std::move(evaluation));
                 show_screen(Screen::results);
             });
+    // The chosen language applies at once; the pages are built again after the combo's signal
+    // has returned (it is one of the widgets replaced).
+    connect(settings, &SettingsPage::languageChosen, this, [this](const QString& code) {
+        pending_language_ = code;
+        QTimer::singleShot(0, this, &MainWindow::apply_pending_language);
+    });
+    for (CalibrationRunner* runner : {&calibrate_->runner(), &planes_->wizard().runner()}) {
+        connect(runner, &CalibrationRunner::finished, this, [this] {
+            QTimer::singleShot(0, this, &MainWindow::apply_pending_language);
+        });
+    }
+}
 
-    auto users_list = store::list_users(context_.db());
-    outer_->setCurrentIndex(users_list && users_list->empty() ? first_start_index : sign_in_index);
-    resize(1280, 860);
+void MainWindow::apply_pending_language() {
+    if (pending_language_.isEmpty()) {
+        return;
+    }
+    if (calibrate_->running() || planes_->wizard().running()) {
+        // The measurement's screens stay as they are until it ends (finished() comes back here).
+        statusBar()->showMessage(
+            tr("The language changes when the measurement running now has ended."));
+        return;
+    }
+    const QString code = pending_language_;
+    pending_language_.clear();
+    if (code == language_in_use()) {
+        return;
+    }
+    use_language(code);
+    const int outer = outer_->currentIndex();
+    const int screen = navigation_->currentRow();
+    build();
+    outer_->setCurrentIndex(outer);
+    if (outer == application_index) {
+        show_signed_in_status();
+        show_screen(static_cast<Screen>(std::max(0, screen)));
+    } else {
+        statusBar()->clearMessage();
+    }
+    emit languageChanged(code);
 }
 
 void MainWindow::show_screen(Screen screen) {
@@ -105,15 +158,26 @@ void MainWindow::signed_in() {
     if (!user) {
         return;
     }
-    statusBar()->showMessage(tr("Signed in as %1 (%2)")
-                                 .arg(QString::fromStdString(user->full_name),
-                                      QString::fromLatin1(store::to_string(user->role).data())));
+    show_signed_in_status();
     outer_->setCurrentIndex(application_index);
     show_screen(Screen::home);
     home_->refresh();
 }
 
+void MainWindow::show_signed_in_status() {
+    if (const auto& user = context_.user()) {
+        statusBar()->showMessage(
+            tr("Signed in as %1 (%2)")
+                .arg(QString::fromStdString(user->full_name), role_name(user->role).toLower()));
+    }
+}
+
 void MainWindow::sign_out() {
+    if (planes_->wizard().running()) {
+        statusBar()->showMessage(
+            tr("A plane characterisation is running: abort it before signing out."));
+        return;
+    }
     if (calibrate_->running()) {
         statusBar()->showMessage(
             tr("A calibration is running: pause or abort it before signing out."));
@@ -125,6 +189,17 @@ void MainWindow::sign_out() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (planes_->wizard().running()) {
+        // A characterisation cannot be continued later (it is stored whole or not at all):
+        // closing aborts it, and the window closes once the instruments have stopped.
+        planes_->wizard().runner().request_abort();
+        connect(&planes_->wizard().runner(), &CalibrationRunner::finished, this, &QWidget::close,
+                Qt::UniqueConnection);
+        statusBar()->showMessage(tr("Aborting the plane characterisation; the window closes "
+                                    "when the instruments have stopped."));
+        event->ignore();
+        return;
+    }
     if (calibrate_->running()) {
         // Closing pauses (abort would end the session for good): the window closes once the
         // point being measured is committed, and the calibration can be continued later.

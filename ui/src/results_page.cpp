@@ -2,17 +2,22 @@
 #include "results_page.hpp"
 
 #include "live_plots.hpp"
+#include "results_comparison_tab.hpp"
+#include "results_export.hpp"
+#include "results_gum_mc_tab.hpp"
+#include "results_positions_tab.hpp"
 
 #include <triaxcal/engine/sensitivity.hpp>
 #include <triaxcal/session/result_json.hpp>
+#include <triaxcal/store/points.hpp>
 #include <triaxcal/store/results.hpp>
+#include <triaxcal/store/sessions.hpp>
 
 #include <QBarCategoryAxis>
 #include <QBarSet>
 #include <QChart>
 #include <QChartView>
 #include <QComboBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -23,80 +28,22 @@
 #include <QLabel>
 #include <QPainter>
 #include <QPushButton>
-#include <QSaveFile>
-#include <QSvgGenerator>
 #include <QTabWidget>
 #include <QTableWidget>
-#include <QTextStream>
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <qcustomplot.h>
 
 #include <algorithm>
+#include <map>
+#include <type_traits>
 
 namespace triaxcal::ui {
 
-namespace {
-
-const std::array<QColor, 3> axis_colours{QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
-                                         QColor(0x1f, 0x77, 0xb4)};
-const std::array<const char*, 9> element_names{"Sxx", "Sxy", "Sxz", "Syx", "Syy",
-                                               "Syz", "Szx", "Szy", "Szz"};
-
-/// A read-only cell showing `shown` and holding the exact value for export and tests.
-QTableWidgetItem* cell(const QString& shown, const QVariant& exact = {}) {
-    auto* item = new QTableWidgetItem(shown);
-    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
-    if (exact.isValid()) {
-        item->setData(Qt::UserRole, exact);
-    }
-    return item;
-}
-
-QTableWidgetItem* number_cell(double v, int decimals) {
-    return cell(QString::number(v, 'f', decimals), v);
-}
-
-Result<bool> write_csv(const QTableWidget& table, const QString& path) {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Text)) {
-        return make_error(path.toStdString() +
-                          ": cannot write: " + file.errorString().toStdString());
-    }
-    QTextStream out(&file);
-    const auto quoted = [](QString s) {
-        return s.contains(QLatin1Char(',')) || s.contains(QLatin1Char('"'))
-                   ? QLatin1Char('"') + s.replace(QStringLiteral("\""), QStringLiteral("\"\"")) +
-                         QLatin1Char('"')
-                   : s;
-    };
-    QStringList header;
-    for (int c = 0; c < table.columnCount(); ++c) {
-        header << quoted(table.horizontalHeaderItem(c) ? table.horizontalHeaderItem(c)->text()
-                                                       : QString());
-    }
-    out << header.join(QLatin1Char(',')) << '\n';
-    for (int r = 0; r < table.rowCount(); ++r) {
-        QStringList row;
-        for (int c = 0; c < table.columnCount(); ++c) {
-            const QTableWidgetItem* item = table.item(r, c);
-            // Numbers at full precision, not as shown.
-            const QVariant exact = item ? item->data(Qt::UserRole) : QVariant();
-            row << quoted(exact.isValid() && exact.typeId() == QMetaType::Double
-                              ? QString::number(exact.toDouble(), 'g', 17)
-                              : (item ? item->text() : QString()));
-        }
-        out << row.join(QLatin1Char(',')) << '\n';
-    }
-    out.flush();
-    if (!file.commit()) {
-        return make_error(path.toStdString() +
-                          ": cannot write: " + file.errorString().toStdString());
-    }
-    return true;
-}
-
-} // namespace
+using results::axis_colours;
+using results::cell;
+using results::element_names;
+using results::number_cell;
 
 ResultsPage::ResultsPage(AppContext& context, QWidget* parent)
     : QWidget(parent), context_(context) {
@@ -115,32 +62,19 @@ ResultsPage::ResultsPage(AppContext& context, QWidget* parent)
     auto* plots = new QWidget(tabs);
     auto* plots_layout = new QVBoxLayout(plots);
     main_plot_ = make_plot(plots, QStringLiteral("mainSensitivityPlot"));
-    main_plot_->xAxis->setLabel(tr("Frequency (Hz)"));
-    main_plot_->yAxis->setLabel(tr("Main sensitivity (LSB per m/s²)"));
+    results::set_up_frequency_plot(*main_plot_, tr("Main sensitivity (LSB per m/s²)"));
     transverse_plot_ = make_plot(plots, QStringLiteral("transversePlot"));
-    transverse_plot_->xAxis->setLabel(tr("Frequency (Hz)"));
-    transverse_plot_->yAxis->setLabel(tr("Maximum transverse sensitivity (%)"));
-    for (QCustomPlot* p : {main_plot_, transverse_plot_}) {
-        p->xAxis->setScaleType(QCPAxis::stLogarithmic);
-        p->xAxis->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
-        p->legend->setVisible(true);
-    }
+    results::set_up_frequency_plot(*transverse_plot_, tr("Maximum transverse sensitivity (%)"));
     plots_layout->addWidget(main_plot_, 1);
     plots_layout->addWidget(transverse_plot_, 1);
     auto* plot_buttons = new QHBoxLayout;
-    for (const auto& [label, which, filter] :
-         {std::tuple{tr("Export the main sensitivities…"), QStringLiteral("main"), QString()},
-          std::tuple{tr("Export the transverse sensitivities…"), QStringLiteral("transverse"),
-                     QString()}}) {
+    for (const auto& [label, which] :
+         {std::pair{tr("Export the main sensitivities…"), QStringLiteral("main")},
+          std::pair{tr("Export the transverse sensitivities…"), QStringLiteral("transverse")}}) {
         auto* b = new QPushButton(label, plots);
         b->setObjectName(QStringLiteral("export_%1_plot").arg(which));
-        connect(b, &QPushButton::clicked, this, [this, which = which] {
-            save_with_dialog(
-                tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"),
-                [this, which](const QString& path) { return export_plot(which, path); });
-        });
+        connect(b, &QPushButton::clicked, this, [this, which = which] { ask_plot_export(which); });
         plot_buttons->addWidget(b);
-        (void)filter;
     }
     plot_buttons->addStretch(1);
     plots_layout->addLayout(plot_buttons);
@@ -178,11 +112,8 @@ ResultsPage::ResultsPage(AppContext& context, QWidget* parent)
     auto* matrix_buttons = new QHBoxLayout;
     auto* matrix_csv = new QPushButton(tr("Export the table as CSV…"), matrix_tab);
     matrix_csv->setObjectName(QStringLiteral("exportMatrixCsv"));
-    connect(matrix_csv, &QPushButton::clicked, this, [this] {
-        save_with_dialog(tr("CSV table (*.csv)"), [this](const QString& path) {
-            return export_table_csv(QStringLiteral("matrix"), path);
-        });
-    });
+    connect(matrix_csv, &QPushButton::clicked, this,
+            [this] { ask_table_export(QStringLiteral("matrix")); });
     export_result_ = new QPushButton(tr("Export the result file…"), matrix_tab);
     export_result_->setObjectName(QStringLiteral("exportResultFile"));
     connect(export_result_, &QPushButton::clicked, this, [this] {
@@ -231,18 +162,66 @@ ResultsPage::ResultsPage(AppContext& context, QWidget* parent)
     budget_layout->addLayout(split, 1);
     auto* budget_csv = new QPushButton(tr("Export the budget as CSV…"), budget_tab);
     budget_csv->setObjectName(QStringLiteral("exportBudgetCsv"));
-    connect(budget_csv, &QPushButton::clicked, this, [this] {
-        save_with_dialog(tr("CSV table (*.csv)"), [this](const QString& path) {
-            return export_table_csv(QStringLiteral("budget"), path);
-        });
-    });
+    connect(budget_csv, &QPushButton::clicked, this,
+            [this] { ask_table_export(QStringLiteral("budget")); });
     budget_layout->addWidget(budget_csv, 0, Qt::AlignLeft);
     tabs->addTab(budget_tab, tr("&Budget"));
+
+    // Apparent per-position sensitivities, GUM against Monte Carlo, earlier calibrations: each
+    // its own widget (results_*_tab.hpp), exported through export_plot and export_table_csv.
+    positions_ = new ResultsPositionsTab(tabs);
+    tabs->addTab(positions_, tr("&Apparent per position"));
+    gum_mc_ = new ResultsGumMcTab(tabs);
+    tabs->addTab(gum_mc_, tr("&GUM and Monte Carlo"));
+    comparison_ = new ResultsComparisonTab(context_.database_path(), tabs);
+    connect(&context_, &AppContext::unitsChanged, this, [this] { show_results(results_); });
+    tabs->addTab(comparison_, tr("&Comparison"));
+    const auto exports = [this](auto* tab, const QString& which) {
+        using Tab = std::remove_pointer_t<decltype(tab)>;
+        connect(tab, &Tab::plotExportRequested, this, [this, which] { ask_plot_export(which); });
+        connect(tab, &Tab::tableExportRequested, this, [this, which] { ask_table_export(which); });
+    };
+    exports(positions_, QStringLiteral("apparent"));
+    exports(gum_mc_, QStringLiteral("gum_mc"));
+    exports(comparison_, QStringLiteral("comparison"));
 
     connect(budget_frequency_, &QComboBox::currentIndexChanged, this, &ResultsPage::show_budget);
     connect(budget_element_, &QComboBox::currentIndexChanged, this, &ResultsPage::show_budget);
     export_result_->setEnabled(false);
 }
+
+namespace {
+
+/// QChartView::setChart releases the chart it showed without deleting it.
+void replace_chart(QChartView& view, QChart* chart) {
+    QChart* old = view.chart();
+    view.setChart(chart);
+    delete old;
+}
+
+/// Where each point of a saved session was taken (a session has tens of positions and a few
+/// hundred points: two short queries).
+std::map<std::int64_t, PointPlace> point_places(store::Database& db, std::int64_t session_id) {
+    std::map<std::int64_t, PointPlace> out;
+    auto positions = store::list_positions(db, session_id);
+    auto points = store::list_points(db, session_id);
+    if (!positions || !points) {
+        return out; // the table then says "unknown"; the numbers are still shown
+    }
+    std::map<std::int64_t, PointPlace> by_position;
+    for (const store::Position& p : *positions) {
+        by_position[p.id] =
+            PointPlace{QString::fromStdString(p.plane_code), p.tilt_deg, p.rotation_deg};
+    }
+    for (const store::Point& p : *points) {
+        if (const auto it = by_position.find(p.position_id); it != by_position.end()) {
+            out[p.id] = it->second;
+        }
+    }
+    return out;
+}
+
+} // namespace
 
 void ResultsPage::show_evaluation(std::shared_ptr<const session::SessionEvaluation> evaluation) {
     evaluation_ = std::move(evaluation);
@@ -257,7 +236,17 @@ void ResultsPage::show_evaluation(std::shared_ptr<const session::SessionEvaluati
             .arg(evaluation_->session.frequencies_hz.size())
             .arg(QString::fromLatin1(engine::to_string(evaluation_->session.model).data())));
     export_result_->setEnabled(true);
+    std::map<std::int64_t, double> rotation;
+    for (const store::Position& p : evaluation_->positions) {
+        rotation[p.id] = p.rotation_deg;
+    }
+    std::map<std::int64_t, PointPlace> places;
+    for (const session::EvaluatedPoint& p : evaluation_->points) {
+        places[p.point.id] = PointPlace{QString::fromStdString(p.plane_code), p.tilt_deg,
+                                        rotation[p.point.position_id]};
+    }
     show_results(results);
+    show_details(places, evaluation_->session.id, evaluation_->session.device_id);
 }
 
 void ResultsPage::show_session(std::int64_t session_id) {
@@ -268,6 +257,7 @@ void ResultsPage::show_session(std::int64_t session_id) {
         title_->setText(tr("<h2>Results</h2><p>The results cannot be read: %1</p>")
                             .arg(QString::fromStdString(results.error().message).toHtmlEscaped()));
         show_results({});
+        show_details({}, session_id, std::nullopt);
         return;
     }
     title_->setText(results->empty()
@@ -276,10 +266,33 @@ void ResultsPage::show_session(std::int64_t session_id) {
                               .arg(session_id)
                               .arg(results->front().revision));
     show_results(*results);
+    auto session = store::get_session(context_.db(), session_id);
+    show_details(point_places(context_.db(), session_id), session_id,
+                 session ? std::optional<std::int64_t>(session->device_id) : std::nullopt);
+}
+
+void ResultsPage::show_details(const std::map<std::int64_t, PointPlace>& places,
+                               std::optional<std::int64_t> session_id,
+                               std::optional<std::int64_t> device_id) {
+    positions_->show_results(results_, places);
+    gum_mc_->show_results(results_);
+    comparison_->show_results(session_id, device_id, results_);
 }
 
 void ResultsPage::show_results(const std::vector<store::FrequencyResult>& results) {
     results_ = results;
+    // Stored results are in LSB/(m/s²); Settings → units may show them per g instead.
+    const double unit = context_.sensitivity_factor();
+    const QString unit_label = context_.sensitivity_label();
+    for (int column : {1, 2, 3, 4, 5, 6, 11, 12, 13, 14, 15, 16, 17, 18}) {
+        QTableWidgetItem* header = matrix_->horizontalHeaderItem(column);
+        const QString base = header->data(Qt::UserRole).toString();
+        if (base.isEmpty()) {
+            header->setData(Qt::UserRole, header->text());
+        }
+        header->setText(tr("%1 (%2)").arg(header->data(Qt::UserRole).toString(), unit_label));
+    }
+    main_plot_->yAxis->setLabel(tr("Main sensitivity (%1)").arg(unit_label));
     matrix_->setRowCount(static_cast<int>(results.size()));
     main_plot_->clearPlottables();
     transverse_plot_->clearPlottables();
@@ -292,12 +305,12 @@ void ResultsPage::show_results(const std::vector<store::FrequencyResult>& result
         f.append(r.frequency_hz);
         matrix_->setItem(row, 0, number_cell(r.frequency_hz, 1));
         for (int a = 0; a < 3; ++a) {
-            matrix_->setItem(row, 1 + 2 * a, number_cell(r.S(a, a), 3));
-            matrix_->setItem(row, 2 + 2 * a, number_cell(r.U_S(a, a), 3));
+            matrix_->setItem(row, 1 + 2 * a, number_cell(unit * r.S(a, a), 3));
+            matrix_->setItem(row, 2 + 2 * a, number_cell(unit * r.U_S(a, a), 3));
             matrix_->setItem(row, 8 + a,
                              number_cell(t.max_percent[static_cast<std::size_t>(a)], 3));
-            main[static_cast<std::size_t>(a)].append(r.S(a, a));
-            err[static_cast<std::size_t>(a)].append(r.U_S(a, a));
+            main[static_cast<std::size_t>(a)].append(unit * r.S(a, a));
+            err[static_cast<std::size_t>(a)].append(unit * r.U_S(a, a));
             transverse[static_cast<std::size_t>(a)].append(
                 t.max_percent[static_cast<std::size_t>(a)]);
         }
@@ -306,11 +319,11 @@ void ResultsPage::show_results(const std::vector<store::FrequencyResult>& result
             {{0, 1}, {0, 2}, {1, 0}, {1, 2}, {2, 0}, {2, 1}}};
         for (std::size_t k = 0; k < off.size(); ++k) {
             matrix_->setItem(row, 11 + static_cast<int>(k),
-                             number_cell(r.S(off[k].first, off[k].second), 3));
+                             number_cell(unit * r.S(off[k].first, off[k].second), 3));
         }
-        matrix_->setItem(row, 17, number_cell(r.u_S(0, 0), 4));
+        matrix_->setItem(row, 17, number_cell(unit * r.u_S(0, 0), 4));
         matrix_->setItem(row, 18,
-                         r.mc_u_S ? number_cell((*r.mc_u_S)(0, 0), 4) : cell(tr("not run")));
+                         r.mc_u_S ? number_cell(unit * (*r.mc_u_S)(0, 0), 4) : cell(tr("not run")));
         matrix_->setItem(row, 19, cell(r.gum_validated ? tr("yes") : tr("no")));
     }
     matrix_->resizeColumnsToContents();
@@ -354,7 +367,7 @@ void ResultsPage::show_budget() {
     budget_->setRowCount(0);
     const int fi = budget_frequency_->currentIndex();
     if (fi < 0 || fi >= static_cast<int>(results_.size())) {
-        budget_chart_->setChart(new QChart);
+        replace_chart(*budget_chart_, new QChart);
         return;
     }
     const QString element = budget_element_->currentText();
@@ -418,41 +431,39 @@ void ResultsPage::show_budget() {
     chart->legend()->setVisible(false);
     chart->setTheme(palette().color(QPalette::Window).lightness() < 128 ? QChart::ChartThemeDark
                                                                         : QChart::ChartThemeLight);
-    QChart* old = budget_chart_->chart();
-    budget_chart_->setChart(chart);
-    delete old;
+    replace_chart(*budget_chart_, chart);
 }
 
 Result<bool> ResultsPage::export_plot(const QString& which, const QString& path) const {
-    QCustomPlot* plot = which == QLatin1String("transverse") ? transverse_plot_ : main_plot_;
-    bool ok = false;
-    if (path.endsWith(QLatin1String(".png"), Qt::CaseInsensitive)) {
-        ok = plot->savePng(path, 1200, 700, 2.0);
-    } else if (path.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive)) {
-        ok = plot->savePdf(path, 1200, 700);
-    } else if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
-        QSvgGenerator svg;
-        svg.setFileName(path);
-        svg.setSize(QSize(1200, 700));
-        svg.setViewBox(QRect(0, 0, 1200, 700));
-        svg.setTitle(which);
-        QCPPainter painter;
-        ok = painter.begin(&svg);
-        if (ok) {
-            plot->toPainter(&painter, 1200, 700);
-            painter.end();
-        }
-    } else {
-        return make_error(path.toStdString() + ": choose a .png, .svg or .pdf file name");
+    const std::map<QString, QCustomPlot*> plots{
+        {QStringLiteral("main"), main_plot_},
+        {QStringLiteral("transverse"), transverse_plot_},
+        {QStringLiteral("apparent"), &positions_->plot()},
+        {QStringLiteral("gum_mc"), &gum_mc_->plot()},
+        {QStringLiteral("comparison"), &comparison_->plot()},
+    };
+    const auto it = plots.find(which);
+    if (it == plots.end()) {
+        return make_error("no plot \"" + which.toStdString() +
+                          "\": choose main, transverse, apparent, gum_mc or comparison");
     }
-    if (!ok) {
-        return make_error(path.toStdString() + ": the plot could not be written");
-    }
-    return true;
+    return results::write_plot(*it->second, which, path);
 }
 
 Result<bool> ResultsPage::export_table_csv(const QString& which, const QString& path) const {
-    return write_csv(which == QLatin1String("budget") ? *budget_ : *matrix_, path);
+    const std::map<QString, const QTableWidget*> tables{
+        {QStringLiteral("matrix"), matrix_},
+        {QStringLiteral("budget"), budget_},
+        {QStringLiteral("apparent"), &positions_->table()},
+        {QStringLiteral("gum_mc"), &gum_mc_->table()},
+        {QStringLiteral("comparison"), &comparison_->table()},
+    };
+    const auto it = tables.find(which);
+    if (it == tables.end()) {
+        return make_error("no table \"" + which.toStdString() +
+                          "\": choose matrix, budget, apparent, gum_mc or comparison");
+    }
+    return results::write_csv(*it->second, path);
 }
 
 Result<bool> ResultsPage::export_result_file(const QString& path) const {
@@ -461,6 +472,16 @@ Result<bool> ResultsPage::export_result_file(const QString& path) const {
                           "calibration again to export it");
     }
     return session::write_result_file(path, session::result_to_json(*evaluation_));
+}
+
+void ResultsPage::ask_plot_export(const QString& which) {
+    save_with_dialog(tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)"),
+                     [this, which](const QString& path) { return export_plot(which, path); });
+}
+
+void ResultsPage::ask_table_export(const QString& which) {
+    save_with_dialog(tr("CSV table (*.csv)"),
+                     [this, which](const QString& path) { return export_table_csv(which, path); });
 }
 
 void ResultsPage::save_with_dialog(const QString& filter,

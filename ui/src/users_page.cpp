@@ -29,8 +29,6 @@
 
 namespace triaxcal::ui {
 
-namespace {
-
 QString role_name(store::Role role) {
     switch (role) {
     case store::Role::operator_:
@@ -42,6 +40,8 @@ QString role_name(store::Role role) {
     }
     return {};
 }
+
+namespace {
 
 QComboBox* role_combo(QWidget* parent, const QString& object_name) {
     auto* combo = new QComboBox(parent);

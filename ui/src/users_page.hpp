@@ -26,6 +26,9 @@ namespace triaxcal::ui {
 class AuditView;
 class UsersModel;
 
+/// The role as the interface names it, translated ("Metrologist", "Metrologo").
+QString role_name(store::Role role);
+
 class UsersPage : public QWidget {
     Q_OBJECT
 

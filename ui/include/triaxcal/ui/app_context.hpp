@@ -43,8 +43,28 @@ public:
     bool fast_sweep() const { return fast_sweep_; }
     void set_fast_sweep(bool fast) { fast_sweep_ = fast; }
 
+    /// Settings → units: how sensitivities are shown (stored results are always LSB/(m/s²)).
+    enum class SensitivityUnit { lsb_per_ms2, lsb_per_g };
+    SensitivityUnit sensitivity_unit() const { return sensitivity_unit_; }
+    void set_sensitivity_unit(SensitivityUnit unit) {
+        if (unit != sensitivity_unit_) {
+            sensitivity_unit_ = unit;
+            emit unitsChanged();
+        }
+    }
+    /// The factor from LSB/(m/s²) to the chosen unit, and the unit's label.
+    double sensitivity_factor() const {
+        return sensitivity_unit_ == SensitivityUnit::lsb_per_g ? standard_gravity : 1.0;
+    }
+    QString sensitivity_label() const {
+        return sensitivity_unit_ == SensitivityUnit::lsb_per_g ? QStringLiteral("LSB/g")
+                                                               : QStringLiteral("LSB/(m/s²)");
+    }
+    static constexpr double standard_gravity = 9.80665; ///< g_n, m/s² (CGPM 1901)
+
 signals:
     void userChanged();
+    void unitsChanged();
     /// Something the other screens show was written (a session, a device, a user …).
     void databaseChanged();
 
@@ -54,6 +74,15 @@ private:
     rig::RigConfig rig_config_;
     std::optional<store::User> user_;
     bool fast_sweep_ = false;
+    SensitivityUnit sensitivity_unit_ = SensitivityUnit::lsb_per_ms2;
 };
+
+/// The bench the laboratory configured in Settings (the "rig_config" setting, FORMATS.md's
+/// rig configuration JSON); the simulated rig when none was saved. An unreadable setting is an
+/// error naming it.
+Result<rig::RigConfig> stored_rig_config(store::Database& db);
+/// Checks `config` (rig::check_rig_config) and saves it as the laboratory's bench, audited.
+Result<bool> save_rig_config(store::Database& db, const store::Actor& actor,
+                             const rig::RigConfig& config);
 
 } // namespace triaxcal::ui

@@ -1,13 +1,12 @@
 // The application's languages: English (the source) and Italian (translations/triaxcal_it.ts,
 // built into triaxcal_ui's resources by qt_add_translations). The choice is kept in QSettings
-// ("language": "en" or "it"; empty: the system's language when it is one of them).
+// ("language": "en" or "it"; empty: the system's language when it is one of them). The
+// application has one translator, installed by use_language(); switching languages while the
+// program runs is MainWindow's (it builds its screens again in the new language).
 #pragma once
 
 #include <QString>
 #include <QStringList>
-
-class QCoreApplication;
-class QTranslator;
 
 namespace triaxcal::ui {
 
@@ -16,8 +15,11 @@ QStringList available_languages();
 /// The saved choice, or the system's language when it is available, else "en".
 QString chosen_language();
 void save_language(const QString& code);
-/// Installs `translator` with `code`'s translation into `app` (English: removes it). Returns
-/// false when the translation is missing (the interface then stays English).
-bool apply_language(QCoreApplication& app, QTranslator& translator, const QString& code);
+/// Translates the running application into `code` (English: no translator). Returns false
+/// when the translation is missing (the interface then stays English). Call on the GUI thread
+/// after the QCoreApplication exists.
+bool use_language(const QString& code);
+/// The language use_language() last installed ("en" before any call).
+QString language_in_use();
 
 } // namespace triaxcal::ui

@@ -1,5 +1,7 @@
 // The application window: sign-in (or the first start's laboratory setup) first, then a
-// navigation list on the left (Home, Calibrate, Results, Users) over the screens. Screens talk
+// navigation list on the left (Home, Calibrate, Results, Reference sensors, Planes, Devices and
+// customers, Users, Settings) over the screens. A language chosen in Settings applies at once:
+// the window builds its screens again in it (after a running measurement has ended). Screens talk
 // to each other only through this window's connections and the shared AppContext.
 #pragma once
 
@@ -14,6 +16,7 @@ namespace triaxcal::ui {
 
 class CalibratePage;
 class HomePage;
+class PlanesPage;
 class ResultsPage;
 
 class MainWindow : public QMainWindow {
@@ -22,14 +25,26 @@ class MainWindow : public QMainWindow {
 public:
     explicit MainWindow(AppContext& context, QWidget* parent = nullptr);
 
-    enum class Screen { home, calibrate, results, references, devices, users, settings };
+    /// In the navigation list's order (its row is the screen's value).
+    enum class Screen { home, calibrate, results, references, planes, devices, users, settings };
     void show_screen(Screen screen);
+
+signals:
+    /// The screens were built again in another language (Settings → Language).
+    void languageChanged(const QString& code);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    /// Builds the screens and the menu in the current language (again after a switch: widgets
+    /// made in code do not retranslate themselves, and a screen built anew shows its records
+    /// from the database as before).
+    void build();
+    /// Switches to the language chosen in Settings unless a measurement runs (then when it ends).
+    void apply_pending_language();
     void signed_in();
+    void show_signed_in_status();
     void sign_out();
 
     AppContext& context_;
@@ -39,6 +54,8 @@ private:
     HomePage* home_ = nullptr;
     CalibratePage* calibrate_ = nullptr;
     ResultsPage* results_ = nullptr;
+    PlanesPage* planes_ = nullptr;
+    QString pending_language_;
 };
 
 } // namespace triaxcal::ui
