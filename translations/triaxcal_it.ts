@@ -2,33 +2,26 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT">
 <context>
-    <name>main</name>
+    <name>triaxcal::ui::AimView</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+27"/>
-        <source>Calibration of 3-axis accelerometers on a vibration exciter.</source>
-        <translation>Taratura di accelerometri triassiali su eccitatore di vibrazioni.</translation>
+        <location filename="../ui/src/aim_view.cpp" line="+72"/>
+        <source>Laser aiming illustration</source>
+        <translation>Illustrazione del puntamento del laser</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>The database file.</source>
-        <translation>Il file del database.</translation>
+        <location line="+7"/>
+        <source>Plane %1 tilted %2°, laser along %3</source>
+        <translation>Piano %1 inclinato di %2°, laser lungo %3</translation>
     </message>
     <message>
-        <location line="+4"/>
-        <source>Offer the short sweep (4 frequencies) first.</source>
-        <translation>Proponi come prima scelta la scansione in frequenza ridotta (4 frequenze).</translation>
+        <location line="+46"/>
+        <source>Side view of %1, tilt α = %2°</source>
+        <translation>Vista laterale del piano %1, inclinazione α = %2°</translation>
     </message>
     <message>
-        <location line="+12"/>
-        <source>TriaxCal</source>
-        <translation>TriaxCal</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>The database %1 cannot be opened:
-%2</source>
-        <translation>Impossibile aprire il database %1:
-%2</translation>
+        <location line="+25"/>
+        <source>Top view: laser along %1</source>
+        <translation>Vista dall’alto: laser lungo %1</translation>
     </message>
 </context>
 <context>
@@ -120,7 +113,7 @@
 <context>
     <name>triaxcal::ui::CalibratePage</name>
     <message>
-        <location filename="../ui/src/calibrate_page.cpp" line="+36"/>
+        <location filename="../ui/src/calibrate_page.cpp" line="+40"/>
         <source>%1 min %2 s</source>
         <translation>%1 min %2 s</translation>
     </message>
@@ -130,32 +123,24 @@
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+52"/>
+        <location line="+81"/>
         <source>&lt;h2&gt;New calibration&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Nuova taratura&lt;/h2&gt;</translation>
     </message>
     <message>
-        <location line="+11"/>
-        <source>Full sweep: six planes, ω = 0° and 45°, 29 frequencies 5 Hz to 3150 Hz</source>
-        <translation>Scansione in frequenza completa: sei piani, ω = 0° e 45°, 29 frequenze da 5 Hz a 3150 Hz</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>Short sweep: six planes, ω = 0° and 45°, 10, 80, 630 and 2500 Hz</source>
-        <translation>Scansione in frequenza ridotta: sei piani, ω = 0° e 45°, 10, 80, 630 e 2500 Hz</translation>
-    </message>
-    <message>
-        <location line="+6"/>
+        <location line="+15"/>
+        <location line="+91"/>
         <source> °C</source>
         <translation> °C</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="-85"/>
+        <location line="+90"/>
         <source> %RH</source>
         <translation> %RH</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-89"/>
         <source>&amp;Device under test:</source>
         <translation>&amp;Dispositivo in taratura:</translation>
     </message>
@@ -196,12 +181,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+199"/>
+        <location line="+289"/>
         <source>Preparing…</source>
         <translation>Preparazione…</translation>
     </message>
     <message>
-        <location line="-196"/>
+        <location line="-286"/>
         <source>&amp;Done, continue</source>
         <translation>&amp;Fatto, continua</translation>
     </message>
@@ -236,7 +221,27 @@
         <translation>&amp;Nuova taratura</translation>
     </message>
     <message>
+        <location line="+2"/>
+        <source>Environmental conditions at the end</source>
+        <translation>Condizioni ambientali al termine</translation>
+    </message>
+    <message>
         <location line="+12"/>
+        <source>Record the &amp;conditions</source>
+        <translation>Re&amp;gistra le condizioni</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>T&amp;emperature:</source>
+        <translation>T&amp;emperatura:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>H&amp;umidity:</source>
+        <translation>U&amp;midità:</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Measuring…</source>
         <translation>Misura in corso…</translation>
     </message>
@@ -256,12 +261,27 @@
         <translation>Elaborazione a %1 Hz (%2 di %3)…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+34"/>
+        <source>With real instruments, choose a device and a reference sensor entered under Devices and customers and Reference sensors.</source>
+        <translation>Con strumenti reali, scegliere un dispositivo e un sensore di riferimento inseriti in Dispositivi e clienti e in Sensori di riferimento.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>This reference sensor is past its due date: have it recalibrated and enter its new certificate under Reference sensors, or choose another.</source>
         <translation>La taratura di questo sensore di riferimento è scaduta: fallo ritarare e inserisci il nuovo certificato di taratura in Sensori di riferimento, oppure scegline un altro.</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+16"/>
+        <source>Recorded.</source>
+        <translation>Condizioni registrate.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Not recorded: %1</source>
+        <translation>Condizioni non registrate: %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>%1 %2 (the simulated rig&apos;s MEMS, entered at start)</source>
         <translation>%1 %2 (il MEMS del banco simulato, inserito all’avvio)</translation>
     </message>
@@ -281,22 +301,22 @@
         <translation>nessuna taratura</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+8"/>
         <source>%1 %2 (the simulated reference, entered at start)</source>
         <translation>%1 %2 (il riferimento simulato, inserito all’avvio)</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Calibrations with real instruments need a plan of your own positions and frequencies, which this version cannot edit yet; use the simulated rig under Settings.</source>
-        <translation>Le tarature con strumenti reali richiedono un programma di misura con posizioni e frequenze proprie, che questa versione non consente ancora di modificare; usa il banco simulato in Impostazioni.</translation>
-    </message>
-    <message>
-        <location line="+17"/>
+        <location line="+39"/>
         <source>Environment: %1 °C, %2 %RH</source>
         <translation>Condizioni ambientali: %1 °C, %2 %RH</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
+        <source>On the bench configured under Settings</source>
+        <translation>Sul banco configurato in Impostazioni</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>Continuing the calibration from its last committed point</source>
         <translation>Ripresa della taratura dall’ultimo punto registrato</translation>
     </message>
@@ -326,7 +346,7 @@
         <translation>, ancora circa %1</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>&lt;b&gt;The calibration stopped.&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;La taratura si è fermata.&lt;/b&gt; %1</translation>
     </message>
@@ -354,20 +374,246 @@
 <context>
     <name>triaxcal::ui::CalibrationRunner</name>
     <message>
-        <location filename="../ui/src/calibration_runner.cpp" line="+192"/>
+        <location filename="../ui/src/calibration_runner.cpp" line="+256"/>
+        <location line="+43"/>
         <source>The database %1 cannot be opened: %2</source>
         <translation>Impossibile aprire il database %1: %2</translation>
     </message>
     <message>
-        <location line="+47"/>
+        <location line="-14"/>
         <source>The calibration was recorded, but its evaluation failed: %1</source>
         <translation>La taratura è stata registrata, ma la sua elaborazione non è riuscita: %1</translation>
     </message>
 </context>
 <context>
+    <name>triaxcal::ui::CharacterisationWizard</name>
+    <message>
+        <location filename="../ui/src/characterisation_wizard.cpp" line="+44"/>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <location line="+112"/>
+        <source>&lt;h2&gt;Characterise a plane&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Caratterizzazione di un piano&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The laser vibrometer measures the plane&apos;s motion at the MEMS position along x′, then y′, then z′, at every frequency: the spurious components the calibrations correct for.</source>
+        <translation>Il vibrometro laser misura il moto del piano nella posizione del MEMS lungo x′, poi y′, poi z′, a ogni frequenza: sono le componenti spurie che le tarature correggono.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Full sweep: 29 frequencies, 5 Hz to 3150 Hz</source>
+        <translation>Scansione in frequenza completa: 29 frequenze, da 5 Hz a 3150 Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Short sweep: 10, 80, 630 and 2500 Hz</source>
+        <translation>Scansione in frequenza ridotta: 10, 80, 630 e 2500 Hz</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>P&amp;lane:</source>
+        <translation>&amp;Piano:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Reference sensor:</source>
+        <translation>Sensore di &amp;riferimento:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Frequencies:</source>
+        <translation>&amp;Frequenze:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Start the characterisation</source>
+        <translation>A&amp;vvia la caratterizzazione</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Operator</source>
+        <translation>Istruzioni per l’operatore</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+211"/>
+        <source>Preparing…</source>
+        <translation>Preparazione…</translation>
+    </message>
+    <message>
+        <location line="-208"/>
+        <source>&amp;Done, the laser is aimed</source>
+        <translation>&amp;Fatto, il laser è puntato</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Not now (stop)</source>
+        <translation>&amp;Non ora (arresta)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <location line="+76"/>
+        <location line="+119"/>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pausa</translation>
+    </message>
+    <message>
+        <location line="-193"/>
+        <source>&amp;Abort</source>
+        <translation>&amp;Interrompi</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Frequency (Hz)</source>
+        <translation>Frequenza (Hz)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Laser along</source>
+        <translation>Direzione del laser</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>planned</source>
+        <translation>previsti</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>measured</source>
+        <translation>misurati</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>rejected, measured again</source>
+        <translation>scartati, misurati di nuovo</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>C&amp;haracterise another plane</source>
+        <translation>Caratterizza un altro &amp;piano</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Measuring…</source>
+        <translation>Misura in corso…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Continuing…</source>
+        <translation>Ripresa…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Pausing after the point being measured…</source>
+        <translation>Messa in pausa al termine del punto in corso di misura…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Aborting…</source>
+        <translation>Interruzione…</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&amp;Resume</source>
+        <translation>&amp;Riprendi</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Paused before the next point: resume when ready.</source>
+        <translation>In pausa prima del punto successivo: riprendi quando tutto è pronto.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <location line="+10"/>
+        <source>%1 (%2°)</source>
+        <translation>%1 (%2°)</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>%1 %2 (the simulated reference)</source>
+        <translation>%1 %2 (il riferimento simulato)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1 %2, due %3</source>
+        <translation>%1 %2, scadenza %3</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>There is no plane to characterise: add the bench&apos;s planes first.</source>
+        <translation>Non c’è alcun piano da caratterizzare: aggiungi prima i piani del banco.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No reference sensor has a valid calibration: enter its certificate under Reference sensors.</source>
+        <translation>Nessun sensore di riferimento ha una taratura valida: inserisci il suo certificato di taratura in Sensori di riferimento.</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Starting…</source>
+        <translation>Avvio…</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>A characterisation is already running.</source>
+        <translation>Una caratterizzazione è già in corso.</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Aim the laser vibrometer at plane %1 along %2, on the target at the MEMS position. The reference accelerometer stays on the table.</source>
+        <translation>Punta il vibrometro laser sul piano %1 lungo %2, sul bersaglio nella posizione del MEMS. L’accelerometro di riferimento resta sulla tavola dell’eccitatore.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>%1 of %2 points</source>
+        <translation>%1 di %2 punti</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>, about %1 left</source>
+        <translation>, ancora circa %1</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&lt;b&gt;The characterisation stopped.&lt;/b&gt; %1 Nothing was stored; characterise the plane again.</source>
+        <translation>&lt;b&gt;La caratterizzazione si è fermata.&lt;/b&gt; %1 Non è stato registrato nulla; caratterizza di nuovo il piano.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b&gt;The characterisation was aborted.&lt;/b&gt; Nothing was stored; the plane keeps its previous characterisation.</source>
+        <translation>&lt;b&gt;La caratterizzazione è stata interrotta.&lt;/b&gt; Non è stato registrato nulla; il piano mantiene la caratterizzazione precedente.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;The characterisation was stopped&lt;/b&gt; when the laser could not be aimed. Nothing was stored; start again when ready.</source>
+        <translation>&lt;b&gt;La caratterizzazione è stata arrestata&lt;/b&gt; perché non è stato possibile puntare il laser. Non è stato registrato nulla; ricomincia quando tutto è pronto.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+9"/>
+        <source>&lt;b&gt;Plane %1 is characterised&lt;/b&gt; at %n frequencies; this is now its current characterisation.</source>
+        <translation>
+            <numerusform>&lt;b&gt;Il piano %1 è caratterizzato&lt;/b&gt; a %n frequenza; questa è ora la sua caratterizzazione attuale.</numerusform>
+            <numerusform>&lt;b&gt;Il piano %1 è caratterizzato&lt;/b&gt; a %n frequenze; questa è ora la sua caratterizzazione attuale.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&lt;b&gt;The characterisation was stored&lt;/b&gt;, but it cannot be read back: %1</source>
+        <translation>&lt;b&gt;La caratterizzazione è stata registrata&lt;/b&gt;, ma non è possibile rileggerla: %1</translation>
+    </message>
+</context>
+<context>
     <name>triaxcal::ui::DevicesPage</name>
     <message>
-        <location filename="../ui/src/devices_page.cpp" line="+104"/>
+        <location filename="../ui/src/devices_page.cpp" line="+82"/>
         <source>Sign in to see and edit devices and customers.</source>
         <translation>Accedi per vedere e modificare dispositivi e clienti.</translation>
     </message>
@@ -608,7 +854,7 @@
 <context>
     <name>triaxcal::ui::FirstStartPage</name>
     <message>
-        <location filename="../ui/src/first_start_page.cpp" line="+41"/>
+        <location filename="../ui/src/first_start_page.cpp" line="+26"/>
         <source>Welcome to TriaxCal</source>
         <translation>Ti diamo il benvenuto in TriaxCal</translation>
     </message>
@@ -867,7 +1113,7 @@
 <context>
     <name>triaxcal::ui::MainWindow</name>
     <message>
-        <location filename="../ui/src/main_window.cpp" line="+32"/>
+        <location filename="../ui/src/main_window.cpp" line="+43"/>
         <source>TriaxCal</source>
         <translation>TriaxCal</translation>
     </message>
@@ -907,7 +1153,12 @@
         <translation>Impostazioni</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+0"/>
+        <source>Planes</source>
+        <translation>Piani</translation>
+    </message>
+    <message>
+        <location line="+22"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
@@ -922,17 +1173,32 @@
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+49"/>
+        <source>The language changes when the measurement running now has ended.</source>
+        <translation>La lingua cambierà al termine della misura in corso.</translation>
+    </message>
+    <message>
+        <location line="+40"/>
         <source>Signed in as %1 (%2)</source>
         <translation>Accesso eseguito come %1 (%2)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+8"/>
+        <source>A plane characterisation is running: abort it before signing out.</source>
+        <translation>Una caratterizzazione del piano è in corso: interrompila prima di disconnetterti.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
         <source>A calibration is running: pause or abort it before signing out.</source>
         <translation>Una taratura è in corso: mettila in pausa o interrompila prima di disconnetterti.</translation>
     </message>
     <message>
         <location line="+15"/>
+        <source>Aborting the plane characterisation; the window closes when the instruments have stopped.</source>
+        <translation>Interruzione della caratterizzazione del piano in corso; la finestra si chiuderà quando gli strumenti si saranno fermati.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
         <source>Pausing the calibration; the window closes when the point being measured is stored.</source>
         <translation>Messa in pausa della taratura in corso; la finestra si chiuderà quando il punto in corso di misura sarà registrato.</translation>
     </message>
@@ -961,9 +1227,342 @@
     </message>
 </context>
 <context>
+    <name>triaxcal::ui::PlanEditor</name>
+    <message>
+        <location filename="../ui/src/plan_editor.cpp" line="+27"/>
+        <source>%1 (α = %2°), ω = %3°</source>
+        <translation>%1 (α = %2°), ω = %3°</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Positions and &amp;frequencies…</source>
+        <translation>Posizioni e &amp;frequenze…</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>P&amp;ositions:</source>
+        <translation>P&amp;osizioni:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Fre&amp;quencies (Hz):</source>
+        <translation>Fre&amp;quenze (Hz):</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Name of the template</source>
+        <translation>Nome del modello</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Sa&amp;ve as template</source>
+        <translation>Sal&amp;va come modello</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Delete this te&amp;mplate</source>
+        <translation>Eli&amp;mina questo modello</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Not saved: %1</source>
+        <translation>Non salvato: %1</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Not deleted: %1</source>
+        <translation>Non eliminato: %1</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>Full sweep: six planes, ω = 0° and 45°, 29 frequencies 5 Hz to 3150 Hz</source>
+        <translation>Scansione in frequenza completa: sei piani, ω = 0° e 45°, 29 frequenze da 5 Hz a 3150 Hz</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Short sweep: six planes, ω = 0° and 45°, 10, 80, 630 and 2500 Hz</source>
+        <translation>Scansione in frequenza ridotta: sei piani, ω = 0° e 45°, 10, 80, 630 e 2500 Hz</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The saved templates cannot be read: %1</source>
+        <translation>Impossibile leggere i modelli salvati: %1</translation>
+    </message>
+    <message>
+        <location line="+72"/>
+        <source>%1 points: %2 positions × %3 frequencies.</source>
+        <translation>%1 punti: %2 posizioni × %3 frequenze.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>This plan cannot be measured: %1</source>
+        <translation>Questo programma di misura non può essere eseguito: %1</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Saved as the template “%1”.</source>
+        <translation>Salvato come modello “%1”.</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::PlanePlots</name>
+    <message>
+        <location filename="../ui/src/plane_plots.cpp" line="+36"/>
+        <source>Frequency (Hz)</source>
+        <translation>Frequenza (Hz)</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <source>Spurious amplitude (% of a_ref)</source>
+        <translation>Ampiezza spuria (% di a_ref)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+76"/>
+        <location line="+18"/>
+        <source>Normalised spurious amplitudes</source>
+        <translation>Ampiezze spurie normalizzate</translation>
+    </message>
+    <message>
+        <location line="-91"/>
+        <source>Spurious phase (°)</source>
+        <translation>Fase spuria (°)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <location line="+87"/>
+        <source>Spurious phases</source>
+        <translation>Fasi spurie</translation>
+    </message>
+    <message>
+        <location line="-76"/>
+        <source>Export the &amp;amplitudes…</source>
+        <translation>Esporta le &amp;ampiezze…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the p&amp;hases…</source>
+        <translation>Esporta le &amp;fasi…</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Z</source>
+        <translation>Z</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>Normalised spurious amplitudes: choose a plane</source>
+        <translation>Ampiezze spurie normalizzate: scegli un piano</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Export the plot</source>
+        <translation>Esporta il grafico</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
+        <translation>Immagine PNG (*.png);;Disegno SVG (*.svg);;Documento PDF (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::PlanesPage</name>
+    <message>
+        <location filename="../ui/src/planes_page.cpp" line="+65"/>
+        <source>Today</source>
+        <translation>Oggi</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+0"/>
+        <source>%n day(s)</source>
+        <translation>
+            <numerusform>%n giorno</numerusform>
+            <numerusform>%n giorni</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No points</source>
+        <translation>Nessun punto</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%n frequencies, %1 Hz to %2 Hz</source>
+        <translation>
+            <numerusform>%n frequenza, da %1 Hz a %2 Hz</numerusform>
+            <numerusform>%n frequenze, da %1 Hz a %2 Hz</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&lt;h2&gt;Plane library&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Archivio dei piani&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plane</source>
+        <translation>Piano</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tilt</source>
+        <translation>Inclinazione</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Current characterisation</source>
+        <translation>Caratterizzazione attuale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Age</source>
+        <translation>Età</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Points</source>
+        <translation>Punti</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Description</source>
+        <translation>Descrizione</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No planes yet. On the simulated rig its six planes are entered when the first characterisation or calibration starts.</source>
+        <translation>Non c’è ancora nessun piano. Con il banco simulato, i suoi sei piani vengono inseriti all’avvio della prima caratterizzazione o taratura.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>C&amp;haracterise the selected plane…</source>
+        <translation>Caratterizza il &amp;piano selezionato…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Characterisations of the selected plane</source>
+        <translation>Caratterizzazioni del piano selezionato</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Measured</source>
+        <translation>Data di misura</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Frequencies</source>
+        <translation>Frequenze</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Level</source>
+        <translation>Livello</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Status</source>
+        <translation>Stato</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reason for withdrawal</source>
+        <translation>Motivo del ritiro</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Notes</source>
+        <translation>Note</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>e.g. laser aimed at the wrong target</source>
+        <translation>per es. laser puntato sul bersaglio sbagliato</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Withdraw the selected characterisation</source>
+        <translation>&amp;Ritira la caratterizzazione selezionata</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Reas&amp;on for withdrawal:</source>
+        <translation>M&amp;otivo del ritiro:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Only a metrologist or an administrator can withdraw a characterisation.</source>
+        <translation>Solo un metrologo o un amministratore può ritirare una caratterizzazione.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Show the current characterisation of:</source>
+        <translation>Mostra la caratterizzazione attuale di:</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>&amp;Library</source>
+        <translation>&amp;Archivio</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Characterise</source>
+        <translation>&amp;Caratterizza</translation>
+    </message>
+    <message>
+        <location line="+132"/>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Never characterised</source>
+        <translation>Mai caratterizzato</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 (%2°)</source>
+        <translation>%1 (%2°)</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>%1 m/s²</source>
+        <translation>%1 m/s²</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Withdrawn</source>
+        <translation>Ritirata</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Valid</source>
+        <translation>Valida</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>Enter the reason for the withdrawal; the history keeps it with the characterisation.</source>
+        <translation>Inserisci il motivo del ritiro; viene conservato nel registro delle modifiche insieme alla caratterizzazione.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Characterisation withdrawn.</source>
+        <translation>Caratterizzazione ritirata.</translation>
+    </message>
+</context>
+<context>
     <name>triaxcal::ui::ReferencesPage</name>
     <message>
-        <location filename="../ui/src/references_page.cpp" line="+70"/>
+        <location filename="../ui/src/references_page.cpp" line="+48"/>
         <source>No valid calibration</source>
         <translation>Nessuna taratura valida</translation>
     </message>
@@ -1271,30 +1870,304 @@
     </message>
 </context>
 <context>
-    <name>triaxcal::ui::ResultsPage</name>
+    <name>triaxcal::ui::ResultsComparisonTab</name>
     <message>
-        <location filename="../ui/src/results_page.cpp" line="+105"/>
-        <source>&lt;h2&gt;Results&lt;/h2&gt;&lt;p&gt;No calibration chosen yet.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Nessuna taratura ancora selezionata.&lt;/p&gt;</translation>
+        <location filename="../ui/src/results_comparison_tab.cpp" line="+122"/>
+        <source>Tick the earlier calibrations to compare with</source>
+        <translation>Spunta le tarature precedenti con cui fare il confronto</translation>
     </message>
     <message>
-        <location line="+13"/>
-        <location line="+3"/>
-        <source>Frequency (Hz)</source>
-        <translation>Frequenza (Hz)</translation>
-    </message>
-    <message>
-        <location line="-2"/>
+        <location line="+2"/>
         <source>Main sensitivity (LSB per m/s²)</source>
         <translation>Sensibilità principale (LSB per m/s²)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+10"/>
+        <source>Earlier calibration</source>
+        <translation>Taratura precedente</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Element</source>
+        <translation>Elemento</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S this</source>
+        <translation>S attuale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>U this</source>
+        <translation>U attuale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>S earlier</source>
+        <translation>S precedente</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>U earlier</source>
+        <translation>U precedente</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Difference</source>
+        <translation>Differenza</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Difference (%)</source>
+        <translation>Differenza (%)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>E_n</source>
+        <translation>E_n</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Agrees (|E_n| ≤ 1)</source>
+        <translation>Compatibile (|E_n| ≤ 1)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Export the plot…</source>
+        <translation>Esporta il grafico…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export the table as CSV…</source>
+        <translation>Esporta la tabella in CSV…</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>No calibration to compare with: the device is not known.</source>
+        <translation>Nessuna taratura con cui fare il confronto: il dispositivo non è noto.</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Reading the other calibrations of this device…</source>
+        <translation>Lettura delle altre tarature di questo dispositivo…</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Calibration %1, %2 (revision %3)</source>
+        <translation>Taratura %1, %2 (revisione %3)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The other calibrations cannot be read: %1</source>
+        <translation>Impossibile leggere le altre tarature: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>No other calibration of this device has results.</source>
+        <translation>Nessun’altra taratura di questo dispositivo ha risultati.</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%n other calibration(s) of this device have results: tick those to compare with.</source>
+        <translation>
+            <numerusform>%n altra taratura di questo dispositivo ha risultati: spuntala per fare il confronto.</numerusform>
+            <numerusform>Altre %n tarature di questo dispositivo hanno risultati: spunta quelle con cui fare il confronto.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Sxx</source>
+        <translation>Sxx</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Syy</source>
+        <translation>Syy</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Szz</source>
+        <translation>Szz</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1, this calibration</source>
+        <translation>%1, questa taratura</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1, calibration %2</source>
+        <translation>%1, taratura %2</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>yes</source>
+        <translation>sì</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no uncertainty</source>
+        <translation>incertezza non disponibile</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::ResultsGumMcTab</name>
+    <message>
+        <location filename="../ui/src/results_gum_mc_tab.cpp" line="+48"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Element</source>
+        <translation>Elemento</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Value</source>
+        <translation>Valore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>u GUM</source>
+        <translation>u GUM</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>u Monte Carlo</source>
+        <translation>u Monte Carlo</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location line="+8"/>
+        <source>u Monte Carlo / u GUM</source>
+        <translation>u Monte Carlo / u GUM</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>k</source>
+        <translation>k</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>U</source>
+        <translation>U</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Effective degrees of freedom</source>
+        <translation>Gradi di libertà effettivi</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM interval low</source>
+        <translation>Intervallo GUM, estremo inferiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>GUM interval high</source>
+        <translation>Intervallo GUM, estremo superiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Monte Carlo interval low</source>
+        <translation>Intervallo Monte Carlo, estremo inferiore</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Monte Carlo interval high</source>
+        <translation>Intervallo Monte Carlo, estremo superiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shortest interval low</source>
+        <translation>Intervallo più breve, estremo inferiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shortest interval high</source>
+        <translation>Intervallo più breve, estremo superiore</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM validated</source>
+        <translation>GUM validato</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>d low</source>
+        <translation>d inferiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>d high</source>
+        <translation>d superiore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tolerance δ</source>
+        <translation>Tolleranza δ</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Export the plot…</source>
+        <translation>Esporta il grafico…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export the table as CSV…</source>
+        <translation>Esporta la tabella in CSV…</translation>
+    </message>
+    <message>
+        <location line="+48"/>
+        <source>not run</source>
+        <translation>non eseguito</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>yes</source>
+        <translation>sì</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::ResultsPage</name>
+    <message>
+        <location filename="../ui/src/results_page.cpp" line="+52"/>
+        <source>&lt;h2&gt;Results&lt;/h2&gt;&lt;p&gt;No calibration chosen yet.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Nessuna taratura ancora selezionata.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/results_export.cpp" line="+105"/>
+        <source>Frequency (Hz)</source>
+        <translation>Frequenza (Hz)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/results_page.cpp" line="+13"/>
+        <source>Main sensitivity (LSB per m/s²)</source>
+        <translation>Sensibilità principale (LSB per m/s²)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Maximum transverse sensitivity (%)</source>
         <translation>Sensibilità trasversale massima (%)</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+5"/>
         <source>Export the main sensitivities…</source>
         <translation>Esporta le sensibilità principali…</translation>
     </message>
@@ -1304,12 +2177,12 @@
         <translation>Esporta le sensibilità trasversali…</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+405"/>
         <source>PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)</source>
         <translation>Immagine PNG (*.png);;Disegno SVG (*.svg);;Documento PDF (*.pdf)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="-397"/>
         <source>&amp;Sensitivities</source>
         <translation>&amp;Sensibilità</translation>
     </message>
@@ -1320,34 +2193,34 @@
     </message>
     <message>
         <location line="+1"/>
-        <location line="+162"/>
+        <location line="+241"/>
         <source>Sxx</source>
         <translation>Sxx</translation>
     </message>
     <message>
-        <location line="-161"/>
+        <location line="-240"/>
         <source>U(Sxx)</source>
         <translation>U(Sxx)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+160"/>
+        <location line="+239"/>
         <source>Syy</source>
         <translation>Syy</translation>
     </message>
     <message>
-        <location line="-159"/>
+        <location line="-238"/>
         <source>U(Syy)</source>
         <translation>U(Syy)</translation>
     </message>
     <message>
         <location line="+1"/>
-        <location line="+158"/>
+        <location line="+237"/>
         <source>Szz</source>
         <translation>Szz</translation>
     </message>
     <message>
-        <location line="-157"/>
+        <location line="-236"/>
         <source>U(Szz)</source>
         <translation>U(Szz)</translation>
     </message>
@@ -1422,13 +2295,12 @@
         <translation>Esporta la tabella in CSV…</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+53"/>
+        <location line="+370"/>
         <source>CSV table (*.csv)</source>
         <translation>Tabella CSV (*.csv)</translation>
     </message>
     <message>
-        <location line="-49"/>
+        <location line="-366"/>
         <source>Export the result file…</source>
         <translation>Esporta il file dei risultati…</translation>
     </message>
@@ -1488,22 +2360,37 @@
         <translation>Esporta il bilancio di incertezza in CSV…</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+5"/>
         <source>&amp;Budget</source>
         <translation>&amp;Bilancio di incertezza</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+5"/>
+        <source>&amp;Apparent per position</source>
+        <translation>Sensibilità &amp;apparente per posizione</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;GUM and Monte Carlo</source>
+        <translation>&amp;GUM e Monte Carlo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Comparison</source>
+        <translation>&amp;Confronto</translation>
+    </message>
+    <message>
+        <location line="+55"/>
         <source>&lt;h2&gt;Results&lt;/h2&gt;&lt;p&gt;Calibration %1, %2 of %3 frequencies evaluated, model %4.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Taratura %1, %2 frequenze elaborate su %3, modello di correzione %4.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+24"/>
         <source>&lt;h2&gt;Results&lt;/h2&gt;&lt;p&gt;The results cannot be read: %1&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Impossibile leggere i risultati: %1&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>&lt;h2&gt;Results&lt;/h2&gt;&lt;p&gt;This calibration has not been evaluated yet.&lt;/p&gt;</source>
         <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Questa taratura non è ancora stata elaborata.&lt;/p&gt;</translation>
     </message>
@@ -1513,7 +2400,17 @@
         <translation>&lt;h2&gt;Risultati&lt;/h2&gt;&lt;p&gt;Taratura %1, revisione %2.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+28"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Main sensitivity (%1)</source>
+        <translation>Sensibilità principale (%1)</translation>
+    </message>
+    <message>
+        <location line="+31"/>
         <source>not run</source>
         <translation>non eseguito</translation>
     </message>
@@ -1558,7 +2455,7 @@
         <translation>|c·u| (LSB per m/s²)</translation>
     </message>
     <message>
-        <location line="+67"/>
+        <location line="+75"/>
         <source>Export</source>
         <translation>Esporta</translation>
     </message>
@@ -1569,9 +2466,142 @@
     </message>
 </context>
 <context>
+    <name>triaxcal::ui::ResultsPositionsTab</name>
+    <message>
+        <location filename="../ui/src/results_positions_tab.cpp" line="+82"/>
+        <source>Apparent sensitivity |o_k|/|A_k| of each MEMS axis at each position. Only the axis with the largest acceleration (the main axis) is meaningful: the others divide by a small |A_k|.</source>
+        <translation>Sensibilità apparente |o_k|/|A_k| di ciascun asse del MEMS in ciascuna posizione. Solo l’asse con l’accelerazione maggiore (l’asse principale) è significativo: per gli altri si divide per un |A_k| piccolo.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>f (Hz)</source>
+        <translation>f (Hz)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Position</source>
+        <translation>Posizione</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Plane</source>
+        <translation>Piano</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Tilt α (°)</source>
+        <translation>Inclinazione α (°)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Rotation ω (°)</source>
+        <translation>Rotazione ω (°)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Main axis</source>
+        <translation>Asse principale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>|Ax|/a_ref</source>
+        <translation>|Ax|/a_ref</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>|Ay|/a_ref</source>
+        <translation>|Ay|/a_ref</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>|Az|/a_ref</source>
+        <translation>|Az|/a_ref</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apparent Sx (LSB per m/s²)</source>
+        <translation>Sx apparente (LSB per m/s²)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Apparent Sy (LSB per m/s²)</source>
+        <translation>Sy apparente (LSB per m/s²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Apparent Sz (LSB per m/s²)</source>
+        <translation>Sz apparente (LSB per m/s²)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Apparent sensitivity of the main axis (LSB per m/s²)</source>
+        <translation>Sensibilità apparente dell’asse principale (LSB per m/s²)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export the plot…</source>
+        <translation>Esporta il grafico…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Export the table as CSV…</source>
+        <translation>Esporta la tabella in CSV…</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>y</source>
+        <translation>y</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>z</source>
+        <translation>z</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>unknown</source>
+        <translation>non disponibile</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
     <name>triaxcal::ui::SettingsPage</name>
     <message>
-        <location filename="../ui/src/settings_page.cpp" line="+32"/>
+        <location filename="../ui/src/settings_page.cpp" line="+37"/>
+        <source>Exciter and amplifier</source>
+        <translation>Eccitatore e amplificatore</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DAQ (reference and vibrometer channels)</source>
+        <translation>DAQ (canali del riferimento e del vibrometro)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Laser vibrometer</source>
+        <translation>Vibrometro laser</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MEMS board</source>
+        <translation>Scheda MEMS</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Planes and mounting</source>
+        <translation>Piani e montaggio</translation>
+    </message>
+    <message>
+        <location line="+13"/>
         <source>&lt;h2&gt;Settings&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Impostazioni&lt;/h2&gt;</translation>
     </message>
@@ -1581,22 +2611,37 @@
         <translation>Generali</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+7"/>
         <source>Offer the &amp;short sweep (4 frequencies) first</source>
         <translation>Proponi come prima scelta la scansione in frequenza &amp;ridotta (4 frequenze)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
+        <source>LSB/(m/s²)</source>
+        <translation>LSB/(m/s²)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LSB/g (g = 9.80665 m/s²)</source>
+        <translation>LSB/g (g = 9,80665 m/s²)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;Language:</source>
         <translation>&amp;Lingua:</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
+        <source>Sensitivity &amp;unit:</source>
+        <translation>&amp;Unità di sensibilità:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
         <source>Bench</source>
         <translation>Banco di misura</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Instrument</source>
         <translation>Strumento</translation>
     </message>
@@ -1607,23 +2652,53 @@
     </message>
     <message>
         <location line="+0"/>
-        <source>Drivers available</source>
-        <translation>Driver disponibili</translation>
+        <source>What it is</source>
+        <translation>Descrizione</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Serial ports present (for a MEMS board on TXB/1):</source>
-        <translation>Porte seriali presenti (per una scheda MEMS su TXB/1):</translation>
+        <location line="+29"/>
+        <source>Serial &amp;port of the MEMS board (TXB/1):</source>
+        <translation>&amp;Porta seriale della scheda MEMS (TXB/1):</translation>
     </message>
     <message>
-        <location line="+9"/>
-        <source>TriaxCal starts in this language the next time it is opened.</source>
-        <translation>TriaxCal userà questa lingua dal prossimo avvio.</translation>
+        <location line="+1"/>
+        <source>&amp;Baud rate:</source>
+        <translation>Velocità in &amp;baud:</translation>
     </message>
     <message>
-        <location line="+38"/>
-        <source>No serial port found.</source>
-        <translation>Nessuna porta seriale trovata.</translation>
+        <location line="+3"/>
+        <source>Sa&amp;ve the bench</source>
+        <translation>&amp;Salva il banco di misura</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Look for serial ports again</source>
+        <translation>&amp;Cerca di nuovo le porte seriali</translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Saved. New calibrations use this bench; sessions already started keep the bench they were started on.</source>
+        <translation>Salvato. Le nuove tarature useranno questo banco di misura; le sessioni già avviate mantengono il banco con cui sono state avviate.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not saved: %1</source>
+        <translation>Non salvato: %1</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>%1 (configured, not present now)</source>
+        <translation>%1 (configurata, al momento non presente)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>No serial port found: type one, e.g. /dev/ttyACM0</source>
+        <translation>Nessuna porta seriale trovata: digitane una, per es. /dev/ttyACM0</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Only a metrologist or an administrator changes the laboratory&apos;s bench.</source>
+        <translation>Solo un metrologo o un amministratore può modificare il banco di misura del laboratorio.</translation>
     </message>
 </context>
 <context>
@@ -1667,7 +2742,7 @@
 <context>
     <name>triaxcal::ui::UsersPage</name>
     <message>
-        <location filename="../ui/src/users_page.cpp" line="+36"/>
+        <location filename="../ui/src/users_page.cpp" line="+35"/>
         <source>Operator</source>
         <translation>Operatore</translation>
     </message>
@@ -1682,7 +2757,7 @@
         <translation>Amministratore</translation>
     </message>
     <message>
-        <location line="+78"/>
+        <location line="+65"/>
         <source>Yes</source>
         <translation>Sì</translation>
     </message>
