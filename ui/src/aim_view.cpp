@@ -1,6 +1,8 @@
 // The aiming illustration (aim_view.hpp).
 #include "aim_view.hpp"
 
+#include "drawing.hpp"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -18,27 +20,6 @@ QString axis_name(rig::TableAxis axis) {
     return axis == rig::TableAxis::x   ? QStringLiteral("x′")
            : axis == rig::TableAxis::y ? QStringLiteral("y′")
                                        : QStringLiteral("z′");
-}
-
-void arrow(QPainter& p, QPointF from, QPointF to, const QColor& colour, const QString& label,
-           double width = 2.0) {
-    p.setPen(QPen(colour, width));
-    p.drawLine(from, to);
-    const QPointF d = to - from;
-    const double len = std::hypot(d.x(), d.y());
-    if (len < 1e-6) {
-        return;
-    }
-    const QPointF u = d / len, n(-u.y(), u.x());
-    QPainterPath head;
-    head.moveTo(to);
-    head.lineTo(to - 10.0 * u + 5.0 * n);
-    head.lineTo(to - 10.0 * u - 5.0 * n);
-    head.closeSubpath();
-    p.fillPath(head, colour);
-    if (!label.isEmpty()) {
-        p.drawText(to + 7.0 * u + QPointF(-4, 4), label);
-    }
 }
 
 /// The vibrometer's head at `at`, its beam to `target` (a beam along the line of sight: a dot in
@@ -61,7 +42,7 @@ void laser(QPainter& p, QPointF at, QPointF target, bool towards_viewer, const Q
     p.setPen(QPen(pal.color(QPalette::WindowText), 1.5));
     p.setBrush(pal.brush(QPalette::Dark));
     p.drawPolygon(head);
-    arrow(p, at + 14.0 * u, target, beam, QString(), 2.5);
+    draw_arrow(p, at + 14.0 * u, target, beam, QString(), 2.5);
 }
 
 } // namespace
@@ -76,10 +57,8 @@ void AimView::set_aim(const QString& plane, double tilt_deg, rig::TableAxis axis
     plane_ = plane;
     tilt_deg_ = tilt_deg;
     axis_ = axis;
-    setAccessibleDescription(tr("Plane %1 tilted %2°, laser along %3")
-                                 .arg(plane)
-                                 .arg(tilt_deg)
-                                 .arg(axis_name(axis)));
+    setAccessibleDescription(
+        tr("Plane %1 tilted %2°, laser along %3").arg(plane).arg(tilt_deg).arg(axis_name(axis)));
     update();
 }
 
@@ -107,8 +86,8 @@ void AimView::paintEvent(QPaintEvent*) {
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawEllipse(target, 5.0, 5.0);
     const QPointF o(w * 0.1, h * 0.2);
-    arrow(p, o, o + QPointF(0.4 * s, 0), grey, QStringLiteral("x′"));
-    arrow(p, o, o + QPointF(0, -0.4 * s), grey, QStringLiteral("z′"));
+    draw_arrow(p, o, o + QPointF(0.4 * s, 0), grey, QStringLiteral("x′"));
+    draw_arrow(p, o, o + QPointF(0, -0.4 * s), grey, QStringLiteral("z′"));
     switch (axis_) {
     case rig::TableAxis::x:
         laser(p, target - QPointF(1.6 * s, 0), target, false, beam, pal);
@@ -132,8 +111,8 @@ void AimView::paintEvent(QPaintEvent*) {
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawEllipse(c, 5.0, 5.0);
     const QPointF ot(w * 1.06, h * 0.85);
-    arrow(p, ot, ot + QPointF(0.4 * s, 0), grey, QStringLiteral("x′"));
-    arrow(p, ot, ot + QPointF(0, -0.4 * s), grey, QStringLiteral("y′"));
+    draw_arrow(p, ot, ot + QPointF(0.4 * s, 0), grey, QStringLiteral("x′"));
+    draw_arrow(p, ot, ot + QPointF(0, -0.4 * s), grey, QStringLiteral("y′"));
     switch (axis_) {
     case rig::TableAxis::x:
         laser(p, c - QPointF(1.5 * s, 0), c, false, beam, pal);

@@ -1,6 +1,8 @@
 // The mounting illustration (mounting_view.hpp).
 #include "mounting_view.hpp"
 
+#include "drawing.hpp"
+
 #include <QPainter>
 #include <QPainterPath>
 
@@ -13,24 +15,6 @@ namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 const QColor x_colour(0xd6, 0x27, 0x28), y_colour(0x2c, 0xa0, 0x2c), z_colour(0x1f, 0x77, 0xb4);
-
-void arrow(QPainter& p, QPointF from, QPointF to, const QColor& colour, const QString& label) {
-    p.setPen(QPen(colour, 2.0));
-    p.drawLine(from, to);
-    const QPointF d = to - from;
-    const double len = std::hypot(d.x(), d.y());
-    if (len < 1e-6) {
-        return;
-    }
-    const QPointF u = d / len, n(-u.y(), u.x());
-    QPainterPath head;
-    head.moveTo(to);
-    head.lineTo(to - 9.0 * u + 4.5 * n);
-    head.lineTo(to - 9.0 * u - 4.5 * n);
-    head.closeSubpath();
-    p.fillPath(head, colour);
-    p.drawText(to + 6.0 * u + QPointF(-4, 4), label);
-}
 
 } // namespace
 
@@ -77,16 +61,16 @@ void MountingView::paintEvent(QPaintEvent*) {
                     centre + 0.18 * s * along + 0.18 * s * normal,
                     centre - 0.18 * s * along + 0.18 * s * normal};
     // The plane's x' runs up the slope.
-    arrow(p, foot + 0.15 * s * along - 0.1 * s * normal, foot + 0.7 * s * along - 0.1 * s * normal,
-          grey, QStringLiteral("x′"));
+    draw_arrow(p, foot + 0.15 * s * along - 0.1 * s * normal,
+               foot + 0.7 * s * along - 0.1 * s * normal, grey, QStringLiteral("x′"), 2.0, 9.0);
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawPolygon(block);
     // Table axes (grey) and the sensor's z (normal to the plane).
     const QPointF o(w * 0.14, h * 0.2);
-    arrow(p, o, o + QPointF(0.35 * s, 0), grey, QStringLiteral("x′"));
-    arrow(p, o, o + QPointF(0, -0.35 * s), grey, QStringLiteral("z′"));
+    draw_arrow(p, o, o + QPointF(0.35 * s, 0), grey, QStringLiteral("x′"), 2.0, 9.0);
+    draw_arrow(p, o, o + QPointF(0, -0.35 * s), grey, QStringLiteral("z′"), 2.0, 9.0);
     const QPointF top = centre + 0.18 * s * normal;
-    arrow(p, top, top + 0.55 * s * normal, z_colour, QStringLiteral("z"));
+    draw_arrow(p, top, top + 0.55 * s * normal, z_colour, QStringLiteral("z"), 2.0, 9.0);
 
     // Top view: the plane's outline, x' up the slope, the sensor turned by ω.
     const QPointF c(w * 1.5, h * 0.45);
@@ -95,18 +79,18 @@ void MountingView::paintEvent(QPaintEvent*) {
     p.drawRect(QRectF(c.x() - s, c.y() - s * 0.8, 2 * s, 1.6 * s));
     p.drawText(QRectF(w, h - 22, w, 20), Qt::AlignCenter,
                tr("Top view of %1, rotation ω = %2°").arg(plane_).arg(rotation_deg_));
-    arrow(p, c + QPointF(-s * 0.95, s * 0.7), c + QPointF(-s * 0.45, s * 0.7), grey,
-          QStringLiteral("x′"));
-    arrow(p, c + QPointF(-s * 0.95, s * 0.7), c + QPointF(-s * 0.95, s * 0.2), grey,
-          QStringLiteral("y′"));
+    draw_arrow(p, c + QPointF(-s * 0.95, s * 0.7), c + QPointF(-s * 0.45, s * 0.7), grey,
+               QStringLiteral("x′"), 2.0, 9.0);
+    draw_arrow(p, c + QPointF(-s * 0.95, s * 0.7), c + QPointF(-s * 0.95, s * 0.2), grey,
+               QStringLiteral("y′"), 2.0, 9.0);
     const double wr = rotation_deg_ * deg;
     const QPointF ex(std::cos(wr), -std::sin(wr)), ey(-std::sin(wr), -std::cos(wr));
     QPolygonF sensor{c - 0.25 * s * ex - 0.25 * s * ey, c + 0.25 * s * ex - 0.25 * s * ey,
                      c + 0.25 * s * ex + 0.25 * s * ey, c - 0.25 * s * ex + 0.25 * s * ey};
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawPolygon(sensor);
-    arrow(p, c, c + 0.65 * s * ex, x_colour, QStringLiteral("x"));
-    arrow(p, c, c + 0.65 * s * ey, y_colour, QStringLiteral("y"));
+    draw_arrow(p, c, c + 0.65 * s * ex, x_colour, QStringLiteral("x"), 2.0, 9.0);
+    draw_arrow(p, c, c + 0.65 * s * ey, y_colour, QStringLiteral("y"), 2.0, 9.0);
 }
 
 } // namespace triaxcal::ui
