@@ -4,17 +4,17 @@
 <context>
     <name>triaxcal::ui::AimView</name>
     <message>
-        <location filename="../ui/src/aim_view.cpp" line="+72"/>
+        <location filename="../ui/src/aim_view.cpp" line="+53"/>
         <source>Laser aiming illustration</source>
         <translation>Illustrazione del puntamento del laser</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Plane %1 tilted %2°, laser along %3</source>
         <translation>Piano %1 inclinato di %2°, laser lungo %3</translation>
     </message>
     <message>
-        <location line="+46"/>
+        <location line="+43"/>
         <source>Side view of %1, tilt α = %2°</source>
         <translation>Vista laterale del piano %1, inclinazione α = %2°</translation>
     </message>
@@ -129,18 +129,18 @@
     </message>
     <message>
         <location line="+15"/>
-        <location line="+91"/>
+        <location line="+96"/>
         <source> °C</source>
         <translation> °C</translation>
     </message>
     <message>
-        <location line="-85"/>
-        <location line="+90"/>
+        <location line="-90"/>
+        <location line="+95"/>
         <source> %RH</source>
         <translation> %RH</translation>
     </message>
     <message>
-        <location line="-89"/>
+        <location line="-94"/>
         <source>&amp;Device under test:</source>
         <translation>&amp;Dispositivo in taratura:</translation>
     </message>
@@ -181,12 +181,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+289"/>
+        <location line="+324"/>
         <source>Preparing…</source>
         <translation>Preparazione…</translation>
     </message>
     <message>
-        <location line="-286"/>
+        <location line="-321"/>
         <source>&amp;Done, continue</source>
         <translation>&amp;Fatto, continua</translation>
     </message>
@@ -216,6 +216,11 @@
         <translation>&amp;Continua la taratura</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>Re-&amp;measure the given-up points</source>
+        <translation>Misura di nuovo i punti a&amp;bbandonati</translation>
+    </message>
+    <message>
         <location line="+2"/>
         <source>&amp;New calibration</source>
         <translation>&amp;Nuova taratura</translation>
@@ -227,7 +232,7 @@
     </message>
     <message>
         <location line="+12"/>
-        <source>Record the &amp;conditions</source>
+        <source>Record the con&amp;ditions</source>
         <translation>Re&amp;gistra le condizioni</translation>
     </message>
     <message>
@@ -241,7 +246,7 @@
         <translation>U&amp;midità:</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Measuring…</source>
         <translation>Misura in corso…</translation>
     </message>
@@ -251,7 +256,7 @@
         <translation>Messa in pausa al termine del punto in corso di misura…</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>%1 ω=%2° at %3 Hz, attempt %4 rejected: %5</source>
         <translation>%1 ω=%2° a %3 Hz, tentativo %4 scartato: %5</translation>
     </message>
@@ -269,6 +274,16 @@
         <location line="+4"/>
         <source>This reference sensor is past its due date: have it recalibrated and enter its new certificate under Reference sensors, or choose another.</source>
         <translation>La taratura di questo sensore di riferimento è scaduta: fallo ritarare e inserisci il nuovo certificato di taratura in Sensori di riferimento, oppure scegline un altro.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 point(s) of this calibration were given up after every attempt was rejected (the log above says why). Once the cause is fixed, they can be measured again: one more attempt each.</source>
+        <translation>%1 punto/i di questa taratura sono stati abbandonati dopo che ogni tentativo è stato scartato (il registro qui sopra dice perché). Rimossa la causa, si possono misurare di nuovo: un tentativo in più ciascuno.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>They cannot be measured again: %1</source>
+        <translation>Non si possono misurare di nuovo: %1</translation>
     </message>
     <message>
         <location line="+16"/>
@@ -346,7 +361,7 @@
         <translation>, ancora circa %1</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>&lt;b&gt;The calibration stopped.&lt;/b&gt; %1</source>
         <translation>&lt;b&gt;La taratura si è fermata.&lt;/b&gt; %1</translation>
     </message>
@@ -1206,7 +1221,7 @@
 <context>
     <name>triaxcal::ui::MountingView</name>
     <message>
-        <location filename="../ui/src/mounting_view.cpp" line="+40"/>
+        <location filename="../ui/src/mounting_view.cpp" line="+24"/>
         <source>Mounting illustration</source>
         <translation>Illustrazione del montaggio</translation>
     </message>

@@ -11,7 +11,8 @@ add_dependencies(test_gui_calibration triaxcal-cli)
 # Screenshots under Xvfb (xcb): written to screenshots/ in this build folder;
 # scripts/update-screenshots.sh copies them to docs/screenshots.
 add_executable(test_gui_screenshots test_gui_screenshots.cpp)
-target_link_libraries(test_gui_screenshots PRIVATE Qt6::Test triaxcal_ui Qt6::Widgets)
+target_link_libraries(test_gui_screenshots PRIVATE Qt6::Test triaxcal_ui Qt6::Widgets
+    QCustomPlotQt6::QCustomPlotQt6)
 target_include_directories(test_gui_screenshots PRIVATE ${PROJECT_SOURCE_DIR}/ui/src
     ${PROJECT_SOURCE_DIR}/tests/support)
 triaxcal_warnings(test_gui_screenshots)

@@ -20,11 +20,14 @@
 #include <triaxcal/ui/main_window.hpp>
 
 #include <QApplication>
+#include <QPalette>
+#include <qcustomplot.h>
 #include <QDir>
 #include <QImage>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScopeGuard>
 #include <QSet>
 #include <QStackedWidget>
 #include <QTabWidget>
@@ -43,7 +46,7 @@ QString shot_dir() {
     return d;
 }
 
-QString suffix; ///< "" for English, "_it" for Italian
+QString suffix; ///< "" for English, "_it" for Italian, "_dark" with the dark palette
 
 /// Saves the window and checks it is a picture, not an empty frame.
 void shoot(QWidget& window, const QString& base_name) {
@@ -62,6 +65,25 @@ void shoot(QWidget& window, const QString& base_name) {
              qPrintable(QStringLiteral("%1: only %2 colours").arg(name).arg(colours.size())));
 }
 
+/// A dark palette like a dark desktop theme's.
+QPalette dark_palette() {
+    QPalette p;
+    const QColor window(0x2b, 0x2b, 0x2b), base(0x1e, 0x1e, 0x1e), text(0xe6, 0xe6, 0xe6);
+    p.setColor(QPalette::Window, window);
+    p.setColor(QPalette::WindowText, text);
+    p.setColor(QPalette::Base, base);
+    p.setColor(QPalette::AlternateBase, window);
+    p.setColor(QPalette::Text, text);
+    p.setColor(QPalette::Button, window);
+    p.setColor(QPalette::ButtonText, text);
+    p.setColor(QPalette::Mid, QColor(0x60, 0x60, 0x60));
+    p.setColor(QPalette::Highlight, QColor(0x3d, 0x8e, 0xe0));
+    p.setColor(QPalette::HighlightedText, Qt::white);
+    p.setColor(QPalette::ToolTipBase, window);
+    p.setColor(QPalette::ToolTipText, text);
+    return p;
+}
+
 } // namespace
 
 class TestGuiScreenshots : public QObject {
@@ -70,13 +92,23 @@ class TestGuiScreenshots : public QObject {
 private slots:
     void every_main_screen_data() {
         QTest::addColumn<QString>("language");
-        QTest::newRow("English") << QStringLiteral("en");
-        QTest::newRow("Italian") << QStringLiteral("it");
+        QTest::addColumn<bool>("dark");
+        QTest::newRow("English") << QStringLiteral("en") << false;
+        QTest::newRow("Italian") << QStringLiteral("it") << false;
+        // The system palette followed: a dark one (as a dark desktop theme gives).
+        QTest::newRow("English, dark") << QStringLiteral("en") << true;
     }
     void every_main_screen() {
         QFETCH(QString, language);
+        QFETCH(bool, dark);
         QVERIFY(ui::use_language(language));
         suffix = language == QLatin1String("en") ? QString() : QStringLiteral("_") + language;
+        const QPalette light = QApplication::palette();
+        if (dark) {
+            suffix += QStringLiteral("_dark");
+            QApplication::setPalette(dark_palette());
+        }
+        const auto restore = qScopeGuard([&] { QApplication::setPalette(light); });
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
         auto db = store::Database::open(path);
@@ -185,6 +217,12 @@ private slots:
             tabs->setCurrentIndex(t);
             shoot(window, names.value(t, QStringLiteral("results_%1").arg(t)));
         }
+        // The plots take the palette's colours: dark background and light text when dark.
+        auto* main_plot = window.findChild<QCustomPlot*>(QStringLiteral("mainSensitivityPlot"));
+        QVERIFY(main_plot);
+        const bool dark_background = main_plot->legend->brush().color().lightness() < 128;
+        QCOMPARE(dark_background, dark);
+        QCOMPARE(main_plot->xAxis->labelColor().lightness() > 128, dark);
         window.show_screen(ui::MainWindow::Screen::references);
         shoot(window, QStringLiteral("references"));
         // The plane library with every characterised plane overlaid, and the guided

@@ -11,6 +11,7 @@
 //   and the results table;
 // - a calibration on a configured bench (not the demonstration's) made from the store's
 //   records, and refused with what to do when a plane was never characterised;
+// - points given up after every attempt was rejected, measured again by a click;
 // - the language chosen in Settings applies at once, on screens built anew, still signed in.
 #include "calibrate_page.hpp"
 #include "plan_editor.hpp"
@@ -27,6 +28,7 @@
 #include <triaxcal/store/customers.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/laboratory.hpp>
+#include <triaxcal/store/points.hpp>
 #include <triaxcal/store/results.hpp>
 #include <triaxcal/store/sessions.hpp>
 #include <triaxcal/ui/app_context.hpp>
@@ -407,6 +409,71 @@ private slots:
                  qPrintable(outcome->text()));
         context_->set_rig_config(rig::RigConfig{});
         QVERIFY(save_rig_config(*db_, context_->actor("test bench"), rig::RigConfig{}));
+    }
+
+    // Points given up after every attempt was rejected are offered for re-measurement at the
+    // end: here a template whose SNR limit no record can meet and one attempt per point, so
+    // every point is given up, and again after the re-measure (the cause was not fixed).
+    void given_up_points_are_measured_again() {
+        session::CalibrationPlan strict;
+        strict.positions = {{"P00", 0, 0, "x,y,z"}, {"P35", 35, 0, "x,y,z"},
+                            {"P35", 35, 90, "x,y,z"}, {"P90", 90, 0, "x,y,z"}};
+        strict.frequencies_hz = {80.0};
+        strict.rules.max_attempts = 1;
+        strict.rules.limits.min_snr_db = 400.0;
+        QVERIFY(session::save_plan_template(*db_, context_->actor("test"), {"Strict", strict}));
+
+        CalibratePage page(*context_);
+        page.show();
+        auto* device_combo = child<QComboBox>(page, "deviceCombo");
+        device_combo->setCurrentIndex(device_combo->findText(QStringLiteral("Acme XL-3 0042")));
+        auto* plan = child<QComboBox>(page, "planCombo");
+        plan->setCurrentIndex(plan->findText(QStringLiteral("Strict")));
+        QVERIFY(plan->currentIndex() >= 2);
+        auto* start = child<QPushButton>(page, "startButton");
+        QVERIFY(start->isEnabled());
+        auto* steps = child<QStackedWidget>(page, "calibrateSteps");
+        auto* done = child<QPushButton>(page, "promptDoneButton");
+        const auto run_to_the_end = [&] {
+            while (steps->currentIndex() != 2) {
+                QTRY_VERIFY_WITH_TIMEOUT(done->isEnabled() || steps->currentIndex() == 2, 900'000);
+                if (steps->currentIndex() == 2) {
+                    break;
+                }
+                QTest::mouseClick(done, Qt::LeftButton);
+            }
+        };
+        QTest::mouseClick(start, Qt::LeftButton);
+        run_to_the_end();
+        auto* remeasure = child<QPushButton>(page, "remeasureButton");
+        auto* given_up = child<QLabel>(page, "givenUpLabel");
+        QVERIFY(remeasure && given_up);
+        QVERIFY(remeasure->isVisible());
+        QVERIFY2(given_up->text().startsWith(QStringLiteral("4 point")),
+                 qPrintable(given_up->text()));
+        auto sessions = store::list_sessions(*db_, {});
+        const std::int64_t id = sessions->front().session.id;
+        QCOMPARE(sessions->front().session.max_attempts, 1);
+        QCOMPARE(store::list_points(*db_, id)->size(), std::size_t(4));
+
+        QTest::mouseClick(remeasure, Qt::LeftButton);
+        QCOMPARE(steps->currentIndex(), 1);
+        run_to_the_end();
+        auto points = store::list_points(*db_, id);
+        QVERIFY(points);
+        QCOMPARE(points->size(), std::size_t(8)); // each point once more, none twice
+        int second = 0;
+        for (const store::Point& p : *points) {
+            QCOMPARE(p.status, store::PointStatus::rejected);
+            QVERIFY(!p.reject_reason.empty());
+            second += p.attempt == 2 ? 1 : 0;
+        }
+        QCOMPARE(second, 4);
+        auto s = store::get_session(*db_, id);
+        QCOMPARE(s->max_attempts, 2);
+        QCOMPARE(s->state, store::SessionState::completed);
+        QVERIFY(remeasure->isVisible()); // given up again: the SNR limit is still impossible
+        QVERIFY(session::delete_plan_template(*db_, context_->actor("test"), "Strict"));
     }
 
     void the_language_switches_at_once() {

@@ -9,6 +9,8 @@ triaxcal_add_test(NAME test_store_repositories SOURCES test_repositories.cpp sto
     LIBS triaxcal_store LABELS unit)
 triaxcal_add_test(NAME test_store_sessions SOURCES test_sessions.cpp store_fixture.hpp
     LIBS triaxcal_store LABELS unit)
+triaxcal_add_test(NAME test_store_remeasure SOURCES test_remeasure.cpp store_fixture.hpp
+    LIBS triaxcal_store LABELS unit)
 triaxcal_add_test(NAME test_store_conditions SOURCES test_conditions.cpp store_fixture.hpp
     LIBS triaxcal_store LABELS unit)
 triaxcal_add_test(NAME test_store_check_backup SOURCES test_check_backup.cpp store_fixture.hpp

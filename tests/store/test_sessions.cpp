@@ -72,22 +72,6 @@ Result<std::int64_t> measure_next(Database& db, std::int64_t session_id) {
     return insert_point(db, tester("measured"), *p);
 }
 
-FrequencyResult sample_result(double f, double scale) {
-    FrequencyResult r;
-    r.frequency_hz = f;
-    r.S << 1670.1 * scale, 3.2, -1.1, 2.5, 1668.9, 0.7, -0.4, 1.9, 1671.3;
-    r.u_S = r.S.cwiseAbs() * 1e-3;
-    r.U_S = 2.0 * r.u_S;
-    r.mc_u_S = r.u_S * 1.01;
-    r.mc_trials = 100000;
-    r.gum_validated = true;
-    r.positions_used = 8;
-    r.condition_number = 3.1;
-    r.budget_json =
-        R"([{"quantity":"Sxx","input":"alpha_P35","u":0.1,"c":2.0,"contribution":0.2}])";
-    r.detail_json = R"({"transverse_percent":{"x":[0.19,-0.07]}})";
-    return r;
-}
 
 } // namespace
 

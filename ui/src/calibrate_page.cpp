@@ -217,6 +217,11 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     show_results_->setObjectName(QStringLiteral("showResultsButton"));
     resume_ = new QPushButton(tr("&Continue the calibration"), done);
     resume_->setObjectName(QStringLiteral("resumeButton"));
+    given_up_ = new QLabel(done);
+    given_up_->setObjectName(QStringLiteral("givenUpLabel"));
+    given_up_->setWordWrap(true);
+    remeasure_ = new QPushButton(tr("Re-&measure the given-up points"), done);
+    remeasure_->setObjectName(QStringLiteral("remeasureButton"));
     auto* again = new QPushButton(tr("&New calibration"), done);
     again->setObjectName(QStringLiteral("newCalibrationButton"));
     auto* end_box = new QGroupBox(tr("Environmental conditions at the end"), done);
@@ -231,7 +236,7 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     end_humidity_->setRange(0.0, 100.0);
     end_humidity_->setDecimals(0);
     end_humidity_->setSuffix(tr(" %RH"));
-    record_end_ = new QPushButton(tr("Record the &conditions"), end_box);
+    record_end_ = new QPushButton(tr("Record the con&ditions"), end_box);
     record_end_->setObjectName(QStringLiteral("recordEndConditionsButton"));
     end_message_ = new QLabel(end_box);
     end_message_->setObjectName(QStringLiteral("endConditionsMessage"));
@@ -243,6 +248,8 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
     done_layout->addWidget(end_box);
     done_layout->addWidget(show_results_, 0, Qt::AlignLeft);
     done_layout->addWidget(resume_, 0, Qt::AlignLeft);
+    done_layout->addWidget(given_up_);
+    done_layout->addWidget(remeasure_, 0, Qt::AlignLeft);
     done_layout->addWidget(again, 0, Qt::AlignLeft);
     done_layout->addStretch(1);
     steps_->addWidget(done);
@@ -266,6 +273,7 @@ CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
         }
     });
     connect(resume_, &QPushButton::clicked, this, [this] { resume(session_id_); });
+    connect(remeasure_, &QPushButton::clicked, this, &CalibratePage::remeasure_given_up);
     connect(again, &QPushButton::clicked, this, [this] {
         refresh();
         steps_->setCurrentIndex(0);
@@ -332,6 +340,33 @@ void CalibratePage::check_can_start() {
     } else {
         setup_message_->clear();
     }
+}
+
+void CalibratePage::show_given_up() {
+    auto progress = session_id_ != 0 ? store::session_progress(context_.db(), session_id_)
+                                     : Result<store::SessionProgress>(store::SessionProgress{});
+    const int given_up = progress ? progress->given_up : 0;
+    given_up_->setVisible(given_up > 0);
+    remeasure_->setVisible(given_up > 0);
+    if (given_up > 0) {
+        given_up_->setText(tr("%1 point(s) of this calibration were given up after every "
+                              "attempt was rejected (the log above says why). Once the cause "
+                              "is fixed, they can be measured again: one more attempt each.")
+                               .arg(given_up));
+    }
+}
+
+void CalibratePage::remeasure_given_up() {
+    auto reopened = store::remeasure_given_up_points(
+        context_.db(), context_.actor("given-up points re-measured from the calibration wizard"),
+        session_id_);
+    if (!reopened) {
+        given_up_->setText(tr("They cannot be measured again: %1").arg(q(reopened.error().message)));
+        remeasure_->setVisible(false);
+        return;
+    }
+    emit context_.databaseChanged();
+    resume(session_id_);
 }
 
 void CalibratePage::record_end_conditions() {
@@ -505,6 +540,7 @@ void CalibratePage::on_finished(const RunEnd& end) {
     evaluation_ = end.evaluation;
     show_results_->setVisible(static_cast<bool>(evaluation_));
     resume_->setVisible(end.ok && end.outcome == session::RunOutcome::paused);
+    show_given_up();
     if (!end.ok) {
         outcome_->setText(tr("<b>The calibration stopped.</b> %1").arg(end.error.toHtmlEscaped()));
     } else {

@@ -57,6 +57,8 @@ private:
     void check_reference();
     void check_can_start();
     void record_end_conditions();
+    void show_given_up();
+    void remeasure_given_up();
 
     AppContext& context_;
     CalibrationRunner* runner_ = nullptr;
@@ -85,6 +87,8 @@ private:
     QLabel* outcome_ = nullptr;
     QPushButton* show_results_ = nullptr;
     QPushButton* resume_ = nullptr;
+    QLabel* given_up_ = nullptr;
+    QPushButton* remeasure_ = nullptr;
     QDoubleSpinBox* end_temperature_ = nullptr;
     QDoubleSpinBox* end_humidity_ = nullptr;
     QPushButton* record_end_ = nullptr;

@@ -349,6 +349,66 @@ Result<bool> set_session_state(Database& db, const Actor& actor, std::int64_t se
     });
 }
 
+Result<int> remeasure_given_up_points(Database& db, const Actor& actor, std::int64_t session_id,
+                                      int extra_attempts) {
+    const std::string what =
+        "re-measuring the given-up points of session " + std::to_string(session_id);
+    if (auto ok = check_actor(actor, what); !ok) {
+        return ok.error();
+    }
+    if (extra_attempts < 1 || extra_attempts > 10) {
+        return make_error(what + ": the extra attempts per point must be 1 to 10, not " +
+                          std::to_string(extra_attempts));
+    }
+    return db.transaction([&]() -> Result<int> {
+        auto s = get_session(db, session_id);
+        if (!s) {
+            return s.error();
+        }
+        if (s->state == SessionState::aborted) {
+            return make_error(what + ": the session was aborted; start a new calibration");
+        }
+        auto certified = query_int(
+            db.connection(), what,
+            QStringLiteral("SELECT count(*) FROM certificates WHERE session_id = ? AND "
+                           "status <> 'draft'"),
+            {var(session_id)});
+        if (!certified) {
+            return certified.error();
+        }
+        if (*certified > 0) {
+            return make_error(what + ": a certificate of this calibration was issued, so its "
+                                     "points stay as they are; a new calibration is needed");
+        }
+        auto progress = session_progress(db, session_id);
+        if (!progress) {
+            return progress.error();
+        }
+        if (progress->given_up == 0) {
+            return make_error(what + ": no point was given up");
+        }
+        const bool reopen =
+            s->state == SessionState::completed || s->state == SessionState::failed;
+        auto updated = audited_update(
+            db, actor, what, "sessions", "session", session_id, [&]() -> Result<bool> {
+                auto q = run(db, what,
+                             reopen ? QStringLiteral("UPDATE sessions SET max_attempts = "
+                                                     "max_attempts + ?, state = 'paused', "
+                                                     "state_reason = ?, finished_at = NULL "
+                                                     "WHERE id = ?")
+                                    : QStringLiteral("UPDATE sessions SET max_attempts = "
+                                                     "max_attempts + ?, state_reason = ? "
+                                                     "WHERE id = ?"),
+                             {var(extra_attempts), var(actor.reason), var(session_id)});
+                return q ? Result<bool>(true) : Result<bool>(q.error());
+            });
+        if (!updated) {
+            return updated.error();
+        }
+        return progress->given_up;
+    });
+}
+
 Result<bool> set_session_budget_defaults(Database& db, const Actor& actor, std::int64_t session_id,
                                          std::string_view json) {
     const std::string what = "setting the budget defaults of session " + std::to_string(session_id);

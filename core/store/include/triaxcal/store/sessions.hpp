@@ -95,6 +95,15 @@ Result<std::vector<Position>> list_positions(Database& db, std::int64_t session_
 /// Setting the state it already has is a no-op (no audit row).
 Result<bool> set_session_state(Database& db, const Actor& actor, std::int64_t session_id,
                                SessionState to);
+
+/// The operator's "re-measure": gives every point the session gave up (rejected max_attempts
+/// times, none accepted) `extra_attempts` more attempts. The session's max_attempts grows by
+/// that many (audited with Actor::reason) and a completed or failed session is paused again,
+/// so that run_calibration measures those points (and only those) and a new evaluation makes a
+/// new result revision. Refused, saying why: an aborted session, one with a certificate that
+/// was issued (reissue instead), one with no given-up point. Returns how many points reopen.
+Result<int> remeasure_given_up_points(Database& db, const Actor& actor, std::int64_t session_id,
+                                      int extra_attempts = 1);
 /// Replaces the session's budget defaults (before an evaluation), audited.
 Result<bool> set_session_budget_defaults(Database& db, const Actor& actor, std::int64_t session_id,
                                          std::string_view json);
