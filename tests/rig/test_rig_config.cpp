@@ -33,6 +33,14 @@ private slots:
         QVERIFY(config->uses_simulation());
     }
 
+    void fully_simulated_only_when_every_instrument_is() {
+        RigConfig c;
+        QVERIFY(c.fully_simulated() && c.uses_simulation());
+        c.vibrometer.driver = "manual";
+        QVERIFY(!c.fully_simulated());
+        QVERIFY(c.uses_simulation());
+    }
+
     void every_kind_has_a_simulated_driver() {
         for (InstrumentKind k : {InstrumentKind::exciter, InstrumentKind::daq,
                                  InstrumentKind::vibrometer, InstrumentKind::mems_board,

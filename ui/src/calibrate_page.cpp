@@ -93,18 +93,6 @@ CalibrationRunner::Job new_session_job(session::CalibrationRequest request, stor
     };
 }
 
-/// Whether every instrument of the bench is simulated: the demonstration bench, on which the
-/// wizard also enters the simulated laboratory and characterises the planes it needs.
-bool all_simulated(const rig::RigConfig& bench) {
-    for (const rig::BackendConfig* b :
-         {&bench.exciter, &bench.daq, &bench.vibrometer, &bench.mems_board, &bench.fixture}) {
-        if (b->driver != "simulated") {
-            return false;
-        }
-    }
-    return true;
-}
-
 } // namespace
 
 CalibratePage::CalibratePage(AppContext& context, QWidget* parent)
@@ -325,9 +313,9 @@ void CalibratePage::check_reference() {
 void CalibratePage::check_can_start() {
     // With real instruments the records must exist already: the device, the reference's
     // certificate, and (checked when the session starts) characterised planes.
-    const bool simulated = all_simulated(context_.rig_config());
-    const bool records = simulated || (device_->currentData().isValid() &&
-                                       reference_->currentData().isValid());
+    const bool simulated = context_.rig_config().fully_simulated();
+    const bool records =
+        simulated || (device_->currentData().isValid() && reference_->currentData().isValid());
     start_->setEnabled(records && !reference_overdue_ && plan_->valid());
     if (!records) {
         setup_message_->setText(tr("With real instruments, choose a device and a reference "
@@ -361,7 +349,8 @@ void CalibratePage::remeasure_given_up() {
         context_.db(), context_.actor("given-up points re-measured from the calibration wizard"),
         session_id_);
     if (!reopened) {
-        given_up_->setText(tr("They cannot be measured again: %1").arg(q(reopened.error().message)));
+        given_up_->setText(
+            tr("They cannot be measured again: %1").arg(q(reopened.error().message)));
         remeasure_->setVisible(false);
         return;
     }
@@ -375,10 +364,9 @@ void CalibratePage::record_end_conditions() {
     reading.stage = store::ConditionsStage::end;
     reading.temperature_c = end_temperature_->value();
     reading.relative_humidity_percent = end_humidity_->value();
-    auto id = store::record_conditions(context_.db(), context_.actor("conditions at the end"),
-                                       reading);
-    end_message_->setText(id ? tr("Recorded.")
-                             : tr("Not recorded: %1").arg(q(id.error().message)));
+    auto id =
+        store::record_conditions(context_.db(), context_.actor("conditions at the end"), reading);
+    end_message_->setText(id ? tr("Recorded.") : tr("Not recorded: %1").arg(q(id.error().message)));
     record_end_->setEnabled(!id);
 }
 
@@ -410,8 +398,7 @@ void CalibratePage::refresh() {
     for (const auto& r : due ? *due : std::vector<store::ReferenceDue>{}) {
         const QString when = r.due_on ? tr("due %1").arg(q(*r.due_on)) : tr("no calibration");
         reference_->addItem(q(r.sensor.model + " " + r.sensor.serial) + " — " + when,
-                            r.calibration_id ? QVariant::fromValue(*r.calibration_id)
-                                             : QVariant());
+                            r.calibration_id ? QVariant::fromValue(*r.calibration_id) : QVariant());
         reference_->setItemData(reference_->count() - 1,
                                 QVariant::fromValue(r.days_left.value_or(-1)), days_left_role);
     }
@@ -456,7 +443,7 @@ void CalibratePage::start() {
     log_->clear();
     log_->addItem(
         tr("Environment: %1 °C, %2 %RH").arg(temperature_->value()).arg(humidity_->value()));
-    if (!all_simulated(context_.rig_config())) {
+    if (!context_.rig_config().fully_simulated()) {
         if (!options.device_id || !options.reference_calibration_id) {
             return; // check_can_start says what is missing
         }

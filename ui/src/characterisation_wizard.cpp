@@ -332,7 +332,7 @@ void CharacterisationWizard::refresh() {
         return;
     }
     store::Database& db = context_.db();
-    const bool simulated = context_.rig_config().uses_simulation();
+    const bool simulated = context_.rig_config().fully_simulated();
     const QString keep = plane_->currentData().toString();
     plane_->clear();
     reference_->clear();
@@ -388,7 +388,7 @@ void CharacterisationWizard::start() {
         return;
     }
     Setup setup;
-    setup.simulated = context_.rig_config().uses_simulation();
+    setup.simulated = context_.rig_config().fully_simulated();
     setup.rig_config = context_.rig_config();
     setup.plane_code = plane_->currentData().toString().toStdString();
     setup.reference_calibration_id = reference_->currentData().toLongLong();

@@ -95,6 +95,15 @@ bool RigConfig::uses_simulation() const {
     return false;
 }
 
+bool RigConfig::fully_simulated() const {
+    for (InstrumentKind k : all_kinds) {
+        if (backend(k).driver != "simulated") {
+            return false;
+        }
+    }
+    return true;
+}
+
 std::span<const DriverInfo> registered_drivers() { return drivers; }
 
 Result<RigConfig> rig_config_from_json(const QJsonObject& json, const QString& source) {

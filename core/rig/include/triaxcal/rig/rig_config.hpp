@@ -38,7 +38,11 @@ struct RigConfig {
 
     const BackendConfig& backend(InstrumentKind kind) const;
     BackendConfig& backend(InstrumentKind kind);
+    /// Whether any instrument is simulated (a simulated world must then be built).
     bool uses_simulation() const;
+    /// Whether every instrument is simulated: the demonstration bench, on which the desktop
+    /// application also enters the simulated laboratory's records itself.
+    bool fully_simulated() const;
 };
 
 struct DriverInfo {
