@@ -73,6 +73,26 @@ void check_only(QListWidget* list, const QStringList& texts) {
     }
 }
 
+/// Clicks "Done" at every operator prompt until the wizard reaches its last step. Returns how
+/// many prompts were answered, or -1 when neither a prompt nor the end came within 15 min.
+int answer_every_prompt(QWidget& page) {
+    auto* steps = child<QStackedWidget>(page, "calibrateSteps");
+    auto* done = child<QPushButton>(page, "promptDoneButton");
+    int prompts = 0;
+    while (steps->currentIndex() != 2) {
+        if (!QTest::qWaitFor([&] { return done->isEnabled() || steps->currentIndex() == 2; },
+                             900'000)) {
+            return -1;
+        }
+        if (steps->currentIndex() == 2) {
+            break;
+        }
+        ++prompts;
+        QTest::mouseClick(done, Qt::LeftButton);
+    }
+    return prompts;
+}
+
 } // namespace
 
 class TestGuiWizard : public QObject {
@@ -201,19 +221,8 @@ private slots:
         QVERIFY(start->isEnabled());
         QTest::mouseClick(start, Qt::LeftButton);
 
-        auto* steps = child<QStackedWidget>(page, "calibrateSteps");
-        auto* done = child<QPushButton>(page, "promptDoneButton");
-        int prompts = 0;
-        while (steps->currentIndex() != 2) {
-            QTRY_VERIFY_WITH_TIMEOUT(done->isEnabled() || steps->currentIndex() == 2, 900'000);
-            if (steps->currentIndex() == 2) {
-                break;
-            }
-            ++prompts;
-            QTest::mouseClick(done, Qt::LeftButton);
-        }
         // Only the planes the plan mounts are characterised (P35 once) and mounted.
-        QCOMPARE(prompts, 3 * 3 + 4);
+        QCOMPARE(answer_every_prompt(page), 3 * 3 + 4);
         auto* outcome = child<QLabel>(page, "outcomeLabel");
         QVERIFY2(outcome->text().contains(QStringLiteral("complete")), qPrintable(outcome->text()));
 
@@ -368,18 +377,8 @@ private slots:
         check_only(frequencies, {QStringLiteral("80")});
         QVERIFY2(start->isEnabled(), qPrintable(message->text()));
         QTest::mouseClick(start, Qt::LeftButton);
+        QCOMPARE(answer_every_prompt(page), 4); // mountings only: the planes are characterised
         auto* steps = child<QStackedWidget>(page, "calibrateSteps");
-        auto* done = child<QPushButton>(page, "promptDoneButton");
-        int prompts = 0;
-        while (steps->currentIndex() != 2) {
-            QTRY_VERIFY_WITH_TIMEOUT(done->isEnabled() || steps->currentIndex() == 2, 900'000);
-            if (steps->currentIndex() == 2) {
-                break;
-            }
-            ++prompts;
-            QTest::mouseClick(done, Qt::LeftButton);
-        }
-        QCOMPARE(prompts, 4); // mountings only: the planes are characterised already
         auto* outcome = child<QLabel>(page, "outcomeLabel");
         QVERIFY2(outcome->text().contains(QStringLiteral("complete")), qPrintable(outcome->text()));
         auto sessions = store::list_sessions(*db_, {});
@@ -416,8 +415,10 @@ private slots:
     // every point is given up, and again after the re-measure (the cause was not fixed).
     void given_up_points_are_measured_again() {
         session::CalibrationPlan strict;
-        strict.positions = {{"P00", 0, 0, "x,y,z"}, {"P35", 35, 0, "x,y,z"},
-                            {"P35", 35, 90, "x,y,z"}, {"P90", 90, 0, "x,y,z"}};
+        strict.positions = {{"P00", 0, 0, "x,y,z"},
+                            {"P35", 35, 0, "x,y,z"},
+                            {"P35", 35, 90, "x,y,z"},
+                            {"P90", 90, 0, "x,y,z"}};
         strict.frequencies_hz = {80.0};
         strict.rules.max_attempts = 1;
         strict.rules.limits.min_snr_db = 400.0;
@@ -433,18 +434,8 @@ private slots:
         auto* start = child<QPushButton>(page, "startButton");
         QVERIFY(start->isEnabled());
         auto* steps = child<QStackedWidget>(page, "calibrateSteps");
-        auto* done = child<QPushButton>(page, "promptDoneButton");
-        const auto run_to_the_end = [&] {
-            while (steps->currentIndex() != 2) {
-                QTRY_VERIFY_WITH_TIMEOUT(done->isEnabled() || steps->currentIndex() == 2, 900'000);
-                if (steps->currentIndex() == 2) {
-                    break;
-                }
-                QTest::mouseClick(done, Qt::LeftButton);
-            }
-        };
         QTest::mouseClick(start, Qt::LeftButton);
-        run_to_the_end();
+        QCOMPARE(answer_every_prompt(page), 4);
         auto* remeasure = child<QPushButton>(page, "remeasureButton");
         auto* given_up = child<QLabel>(page, "givenUpLabel");
         QVERIFY(remeasure && given_up);
@@ -458,7 +449,7 @@ private slots:
 
         QTest::mouseClick(remeasure, Qt::LeftButton);
         QCOMPARE(steps->currentIndex(), 1);
-        run_to_the_end();
+        QCOMPARE(answer_every_prompt(page), 4);
         auto points = store::list_points(*db_, id);
         QVERIFY(points);
         QCOMPARE(points->size(), std::size_t(8)); // each point once more, none twice
