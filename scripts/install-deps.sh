@@ -12,7 +12,8 @@ TRIAXCAL_PACKAGES=(
     libsodium-dev
     libgtest-dev libbenchmark-dev
     clang libclang-rt-14-dev
-    xvfb xauth socat libxml2-utils
+    libxml2-dev libxmlsec1-dev libssl-dev libqrencode-dev
+    fonts-dejavu-core xvfb xauth socat libxml2-utils xmlsec1 poppler-utils zbar-tools
 )
 
 missing_packages() {
