@@ -6,6 +6,7 @@ add_library(triaxcal_store STATIC
     src/migrations.cpp
     src/schema_v1.cpp
     src/schema_v2.cpp
+    src/schema_v3.cpp
     src/sql.cpp
     src/raw_store.cpp
     src/audit.cpp
@@ -30,5 +31,6 @@ add_library(triaxcal::store ALIAS triaxcal_store)
 target_include_directories(triaxcal_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(triaxcal_store PUBLIC triaxcal_engine Qt6::Core Qt6::Sql)
 triaxcal_warnings(triaxcal_store)
+triaxcal_pch(triaxcal_store PARTS Core Sql Eigen)
 # No QObject in the store: no moc (which would also make every compile wait for the engine).
 set_target_properties(triaxcal_store PROPERTIES AUTOMOC OFF)

@@ -6,11 +6,13 @@
 
 #include <triaxcal/store/results.hpp>
 
+#include <triaxcal/store/certificates.hpp>
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
 #include <triaxcal/store/raw_records.hpp>
+#include <triaxcal/store/raw_store.hpp>
 #include <triaxcal/store/sessions.hpp>
 #include <triaxcal/store/users.hpp>
 
@@ -33,6 +35,17 @@ inline Actor tester(std::string reason = "test") {
 }
 
 /// A single value of a SQL query on a connection (for assertions about the raw database).
+/// What issuing needs besides the draft: a content and two files (stand-ins: the store only
+/// keeps them; core/report makes the real ones).
+inline IssuedCertificate sample_issue(const std::string& number) {
+    IssuedCertificate i;
+    i.content_json = "{\"number\":\"" + number + "\"}";
+    i.content_sha256 = RawStore::sha256_hex(QByteArray::fromStdString(i.content_json));
+    i.pdf = QByteArray::fromStdString("%PDF-1.4 certificate " + number);
+    i.xml = QByteArray::fromStdString("<dcc number=\"" + number + "\"/>");
+    return i;
+}
+
 inline QVariant sql_value(QSqlDatabase& c, const QString& sql) {
     QSqlQuery q(c);
     if (!q.exec(sql) || !q.next()) {

@@ -5,12 +5,14 @@
 #include <triaxcal/store/audit.hpp>
 #include <triaxcal/store/certificates.hpp>
 #include <triaxcal/store/check.hpp>
+#include <triaxcal/store/migrations.hpp>
 #include <triaxcal/store/results.hpp>
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QSqlQuery>
+#include <QSqlError>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -58,7 +60,7 @@ void fill(Database& db, Seeded& s) {
     c.result_revision = 1;
     auto cid = create_certificate(db, tester(), c);
     REQUIRE_OK(cid);
-    REQUIRE_OK(issue_certificate(db, tester(), *cid, s.operator_id));
+    REQUIRE_OK(issue_certificate(db, tester(), *cid, s.operator_id, sample_issue("C-" + std::to_string(*cid))));
 }
 
 std::vector<QString> tables(QSqlDatabase& c) {
@@ -95,6 +97,54 @@ private slots:
         QVERIFY(report->raw_records >= 12);
         QCOMPARE(report->audit_head_hash,
                  list_audit(*db, AuditFilter{{}, {}, {}, 1, true})->front().hash);
+    }
+
+    // Schema step 3 added columns to certificates: rows audited before it hold the new
+    // columns' defaults, which the check must not take for a change behind TriaxCal's back.
+    void a_version_2_certificate_is_upgraded_and_still_checks() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("v2.db"));
+        std::int64_t cid = 0;
+        {
+            DatabaseOptions v2;
+            v2.migrations = schema_migrations().first(2);
+            auto db = Database::open(path, v2);
+            REQUIRE_OK(db);
+            auto s = seed(*db, "v2", 1, 2, {80.0});
+            REQUIRE_OK(s);
+            FrequencyResult r;
+            r.frequency_hz = 80.0;
+            r.S = Eigen::Matrix3d::Identity() * 1670.0;
+            REQUIRE_OK(save_results(*db, tester(), s->session_id, {r}));
+            Certificate c;
+            c.number = "OLD-1";
+            c.session_id = s->session_id;
+            c.result_revision = 1;
+            auto id = create_certificate(*db, tester(), c);
+            REQUIRE_OK(id);
+            cid = *id;
+        }
+        auto db = Database::open(path);
+        REQUIRE_OK(db);
+        QCOMPARE(db->schema_version(), latest_schema_version());
+        auto c = get_certificate(*db, cid);
+        REQUIRE_OK(c);
+        QCOMPARE(c->content_json, std::string("{}"));
+        QVERIFY(!c->content_sha256);
+        auto report = check(*db);
+        REQUIRE_OK(report);
+        for (const Finding& f : report->findings) {
+            QVERIFY2(f.severity != Severity::error, f.message.c_str());
+        }
+        // The draft takes its content and is issued; a draft without it cannot be.
+        QSqlQuery q(db->connection());
+        QVERIFY(!q.exec(QStringLiteral("UPDATE certificates SET status = 'issued', issued_at = "
+                                       "'2026-12-18T00:00:00.000Z', issued_by = 1")));
+        QVERIFY(q.lastError().databaseText().contains(QStringLiteral("with its content")));
+        REQUIRE_OK(issue_certificate(*db, tester(), cid, 1, sample_issue("OLD-1")));
+        report = check(*db);
+        REQUIRE_OK(report);
+        QVERIFY(report->ok());
     }
 
     void a_damaged_file_does_not_pass() {

@@ -157,7 +157,7 @@ private slots:
         }
         auto db = Database::open(path);
         QVERIFY2(db.ok(), db ? "" : db.error().message.c_str());
-        QCOMPARE(db->schema_version(), 2);
+        QCOMPARE(db->schema_version(), latest_schema_version());
         auto back = get_customer(*db, customer);
         QVERIFY(back.ok());
         QCOMPARE(back->name, std::string("Laboratorio Rossi"));

@@ -141,7 +141,7 @@ private slots:
         REQUIRE_OK(set_certificate_files(*db_, tester(), *cid, RawStore::sha256_hex("pdf"),
                                          RawStore::sha256_hex("xml")));
         auto s = get_session(*db_, sid_);
-        REQUIRE_OK(issue_certificate(*db_, tester("approved"), *cid, s->operator_id));
+        REQUIRE_OK(issue_certificate(*db_, tester("approved"), *cid, s->operator_id, sample_issue("C-" + std::to_string(*cid))));
         auto certified = remeasure_given_up_points(*db_, tester(), sid_);
         QVERIFY(!certified.ok());
         QVERIFY2(certified.error().message.find("certificate") != std::string::npos,

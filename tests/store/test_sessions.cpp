@@ -445,12 +445,18 @@ private slots:
         REQUIRE_OK(cid);
         const std::string pdf = RawStore::sha256_hex("pdf bytes");
         REQUIRE_OK(set_certificate_files(*f.db, tester(), *cid, pdf, RawStore::sha256_hex("xml")));
-        REQUIRE_OK(issue_certificate(*f.db, tester("approved"), *cid, f.seeded.operator_id));
+        const IssuedCertificate files = sample_issue(draft.number);
+        REQUIRE_OK(issue_certificate(*f.db, tester("approved"), *cid, f.seeded.operator_id, files));
         auto issued = get_certificate(*f.db, *cid);
         REQUIRE_OK(issued);
         QCOMPARE(issued->status, CertificateStatus::issued);
         QVERIFY(issued->issued_at);
-        auto by_file = find_certificate_by_file(*f.db, pdf);
+        // The issued files replace what the draft named, and are raw records.
+        QCOMPARE(issued->pdf_sha256, std::optional(RawStore::sha256_hex(files.pdf)));
+        QCOMPARE(issued->content_sha256, std::optional(files.content_sha256));
+        QCOMPARE(read_raw_record(*f.db, *issued->xml_sha256).value(), files.xml);
+        QVERIFY(!find_certificate_by_file(*f.db, pdf).value());
+        auto by_file = find_certificate_by_file(*f.db, RawStore::sha256_hex(files.pdf));
         REQUIRE_OK(by_file);
         QVERIFY(*by_file && (*by_file)->id == *cid);
 
@@ -464,7 +470,7 @@ private slots:
             !refused(c, QStringLiteral("UPDATE certificates SET status = 'superseded'")).isEmpty());
         QVERIFY(!refused(c, QStringLiteral("DELETE FROM certificates")).isEmpty());
         QVERIFY(!set_certificate_files(*f.db, tester(), *cid, std::nullopt, std::nullopt).ok());
-        QVERIFY(!issue_certificate(*f.db, tester(), *cid, f.seeded.operator_id).ok());
+        QVERIFY(!issue_certificate(*f.db, tester(), *cid, f.seeded.operator_id, sample_issue("C-" + std::to_string(*cid))).ok());
 
         // A correction: a new revision, a certificate that supersedes the first.
         auto r2 = save_results(*f.db, tester("corrected reference sensitivity"), f.sid(),
@@ -484,7 +490,7 @@ private slots:
         auto rid = create_certificate(*f.db, tester(), reissue);
         REQUIRE_OK(rid);
         QCOMPARE(get_certificate(*f.db, *cid)->status, CertificateStatus::issued); // until issued
-        REQUIRE_OK(issue_certificate(*f.db, tester("approved"), *rid, f.seeded.operator_id));
+        REQUIRE_OK(issue_certificate(*f.db, tester("approved"), *rid, f.seeded.operator_id, sample_issue("C-" + std::to_string(*rid))));
         QCOMPARE(get_certificate(*f.db, *cid)->status, CertificateStatus::superseded);
         QCOMPARE(get_certificate(*f.db, *rid)->status, CertificateStatus::issued);
         QVERIFY(

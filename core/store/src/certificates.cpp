@@ -3,6 +3,7 @@
 
 #include <triaxcal/store/audit.hpp>
 #include <triaxcal/store/certificates.hpp>
+#include <triaxcal/store/raw_records.hpp>
 
 namespace triaxcal::store {
 
@@ -47,7 +48,8 @@ namespace {
 
 const QString certificate_columns = QStringLiteral(
     "SELECT id, number, session_id, result_revision, status, supersedes_id, reissue_reason, "
-    "pdf_sha256, xml_sha256, issued_at, issued_by, created_at FROM certificates");
+    "pdf_sha256, xml_sha256, issued_at, issued_by, created_at, content_json, content_sha256, "
+    "details_json FROM certificates");
 
 Result<std::vector<Certificate>> read_certificates(Result<QSqlQuery> q) {
     if (!q) {
@@ -71,6 +73,9 @@ Result<std::vector<Certificate>> read_certificates(Result<QSqlQuery> q) {
         c.issued_at = opt_str(q->value(9));
         c.issued_by = opt_int(q->value(10));
         c.created_at = str(q->value(11));
+        c.content_json = str(q->value(12));
+        c.content_sha256 = opt_str(q->value(13));
+        c.details_json = str(q->value(14));
         out.push_back(std::move(c));
     }
     return out;
@@ -168,11 +173,48 @@ Result<bool> set_certificate_files(Database& db, const Actor& actor, std::int64_
                           });
 }
 
+Result<bool> set_certificate_content(Database& db, const Actor& actor, std::int64_t certificate_id,
+                                     std::string_view content_json, std::string_view content_sha256,
+                                     std::string_view details_json) {
+    const std::string what = "setting the content of certificate " + std::to_string(certificate_id);
+    if (auto ok = check_hash(std::string(content_sha256), "content_sha256", what); !ok) {
+        return ok;
+    }
+    return audited_update(db, actor, what, "certificates", "certificate", certificate_id,
+                          [&]() -> Result<bool> {
+                              auto q = run(db, what,
+                                           QStringLiteral("UPDATE certificates SET content_json "
+                                                          "= ?, content_sha256 = ?, details_json "
+                                                          "= ? WHERE id = ? AND status = 'draft'"),
+                                           {var(content_json), var(content_sha256),
+                                            var(details_json), var(certificate_id)});
+                              if (!q) {
+                                  return q.error();
+                              }
+                              if (q->numRowsAffected() != 1) {
+                                  return make_error(what + ": only a draft's content can be set");
+                              }
+                              return true;
+                          });
+}
+
 Result<bool> issue_certificate(Database& db, const Actor& actor, std::int64_t certificate_id,
-                               std::int64_t issued_by) {
+                               std::int64_t issued_by, const IssuedCertificate& issued) {
     const std::string what = "issuing certificate " + std::to_string(certificate_id);
     if (auto ok = check_actor(actor, what); !ok) {
         return ok.error();
+    }
+    // The files go to the raw folder first (durably); the transaction then refers to them.
+    if (auto ok = check_hash(issued.content_sha256, "content_sha256", what); !ok) {
+        return ok;
+    }
+    if (issued.pdf.isEmpty() || issued.xml.isEmpty()) {
+        return make_error(what + ": a certificate is issued with both its PDF and its DCC");
+    }
+    auto pdf = store_raw_record(db, issued.pdf, "pdf");
+    auto xml = store_raw_record(db, issued.xml, "dcc-xml");
+    if (!pdf || !xml) {
+        return make_error(what + ": " + (!pdf ? pdf.error() : xml.error()).message);
     }
     return db.transaction([&]() -> Result<bool> {
         auto c = get_certificate(db, certificate_id);
@@ -183,17 +225,26 @@ Result<bool> issue_certificate(Database& db, const Actor& actor, std::int64_t ce
             return make_error(what + ": certificate " + c->number + " is already " +
                               std::string(to_string(c->status)));
         }
-        auto issued = audited_update(
+        for (const RawRecord* r : {&*pdf, &*xml}) {
+            if (auto ok = detail::register_raw_record(db, *r, what); !ok) {
+                return ok;
+            }
+        }
+        auto done = audited_update(
             db, actor, what, "certificates", "certificate", certificate_id, [&]() -> Result<bool> {
                 auto q = run(db, what,
-                             QStringLiteral("UPDATE certificates SET "
-                                            "status = 'issued', issued_at = ?, "
-                                            "issued_by = ? WHERE id = ?"),
-                             {var(db.now()), var(issued_by), var(certificate_id)});
+                             QStringLiteral("UPDATE certificates SET status = 'issued', "
+                                            "issued_at = ?, issued_by = ?, content_json = ?, "
+                                            "content_sha256 = ?, pdf_sha256 = ?, xml_sha256 = ? "
+                                            "WHERE id = ?"),
+                             {var(issued.issued_at.empty() ? db.now() : issued.issued_at),
+                              var(issued_by), var(issued.content_json),
+                              var(issued.content_sha256), var(pdf->sha256), var(xml->sha256),
+                              var(certificate_id)});
                 return q ? Result<bool>(true) : Result<bool>(q.error());
             });
-        if (!issued || !c->supersedes_id) {
-            return issued;
+        if (!done || !c->supersedes_id) {
+            return done;
         }
         const std::string old =
             "superseding certificate " + std::to_string(*c->supersedes_id) + " by " + c->number;

@@ -230,6 +230,12 @@ constexpr AuditedTable audited_tables[] = {
     {"settings", "key", true},
 };
 
+/// The defaults of the columns later schema steps added to audited tables (NULL, '{}').
+bool is_added_column_default(const QJsonValue& value) {
+    return value.isNull() || value == QJsonValue(QStringLiteral("{}")) ||
+           (value.isObject() && value.toObject().isEmpty());
+}
+
 /// Every audited row must be as its last audit entry left it: a row changed, added or removed
 /// behind the program's back (or audit rows removed from the end of the chain, which the chain
 /// itself cannot see) shows here.
@@ -309,6 +315,11 @@ Result<bool> check_rows_against_audit(QSqlDatabase& c, const std::string& what,
             }
             const QJsonObject& audited = *it->second.second;
             for (auto col = row.begin(); col != row.end(); ++col) {
+                // A column added by a later schema step (e.g. certificates.content_json in v3)
+                // is absent from audit rows written before it, and holds its default there.
+                if (!audited.contains(col.key()) && is_added_column_default(col.value())) {
+                    continue;
+                }
                 if (audited.value(col.key()) != col.value()) {
                     report.findings.push_back(
                         {Severity::error,
@@ -366,7 +377,17 @@ Result<CheckReport> check_connection(QSqlDatabase& connection, const RawStore& r
     }
     for (auto step : {check_sqlite, check_triggers, check_audit, check_rows_against_audit}) {
         if (auto ok = step(connection, what, report); !ok) {
-            return ok.error();
+            // A damaged file that SQLite already reported may also fail a later step's reads:
+            // that is more of the same damage, a finding, not a check that could not run.
+            if (report.count(Severity::error) == 0) {
+                return ok.error();
+            }
+            report.findings.push_back({Severity::error,
+                                       "integrity",
+                                       ok.error().message + ": restore the database from a backup",
+                                       {},
+                                       std::nullopt,
+                                       {}});
         }
     }
     if (auto ok = check_raw(connection, raw, what, report); !ok) {

@@ -138,10 +138,11 @@ Result<int> save_results(Database& db, const Actor& actor, std::int64_t session_
         }
         int revision = 1;
         if (*latest) {
+            // Any certificate of the revision, a draft under review too, states its numbers:
+            // a new evaluation then makes a new revision (and the draft must be prepared again).
             auto frozen = query_int(db.connection(), what,
                                     QStringLiteral("SELECT count(*) FROM certificates WHERE "
-                                                   "session_id = ? AND result_revision = ? AND "
-                                                   "status <> 'draft'"),
+                                                   "session_id = ? AND result_revision = ?"),
                                     {var(session_id), var(**latest)});
             if (!frozen) {
                 return frozen.error();

@@ -15,6 +15,8 @@
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/users.hpp>
 
+#include <QByteArray>
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -39,6 +41,12 @@ struct Certificate {
     std::optional<std::string> issued_at;  ///< set by the store
     std::optional<std::int64_t> issued_by; ///< set by issue_certificate
     std::string created_at;                ///< set by the store
+    /// The canonical JSON of what the certificate says (report::content_json; for a draft, the
+    /// body under review) and its SHA-256; required to issue (schema v3).
+    std::string content_json = "{}";
+    std::optional<std::string> content_sha256;
+    /// What a person stated for it (session::CertificateDetails as JSON).
+    std::string details_json = "{}";
 };
 
 /// Creates a draft (status, issued_* are ignored). The result revision must exist.
@@ -47,10 +55,27 @@ Result<std::int64_t> create_certificate(Database& db, const Actor& actor, const 
 Result<bool> set_certificate_files(Database& db, const Actor& actor, std::int64_t certificate_id,
                                    const std::optional<std::string>& pdf_sha256,
                                    const std::optional<std::string>& xml_sha256);
-/// Issues a draft (issued_at = now, issued_by), and in the same transaction marks the certificate
-/// it supersedes as superseded.
+/// Sets the content of a draft (what reviewers see and sign) and the details it was made from,
+/// audited.
+Result<bool> set_certificate_content(Database& db, const Actor& actor, std::int64_t certificate_id,
+                                     std::string_view content_json, std::string_view content_sha256,
+                                     std::string_view details_json = "{}");
+
+/// What an issued certificate is: its final content and its two files, kept as raw records.
+struct IssuedCertificate {
+    std::string content_json;   ///< report::content_json of the issued content
+    std::string content_sha256; ///< its hash, as the files state it
+    QByteArray pdf;             ///< the signed PDF
+    QByteArray xml;             ///< the signed DCC
+    std::string issued_at;      ///< as the files state it (UTC ISO 8601); empty: now
+};
+/// Issues a draft in one transaction: stores both files durably in the raw folder (raw records
+/// "pdf" and "dcc-xml"), sets the content, the files' hashes, issued_at and issued_by, and marks
+/// the certificate it supersedes as superseded. A crash leaves either the draft or the issued
+/// certificate with both its files.
 Result<bool> issue_certificate(Database& db, const Actor& actor, std::int64_t certificate_id,
-                               std::int64_t issued_by);
+                               std::int64_t issued_by, const IssuedCertificate& issued);
+
 /// Deletes a draft (an issued certificate is never deleted).
 Result<bool> delete_draft_certificate(Database& db, const Actor& actor,
                                       std::int64_t certificate_id);

@@ -1,8 +1,8 @@
 // Results of a session per frequency: the sensitivity matrix S with its standard and expanded
 // uncertainties, the Monte Carlo figures and the budget (FORMATS.md §6). Results come in
-// revisions: save_results() replaces the latest revision while no certificate (other than a
-// draft) refers to it, and starts a new one once one does, so an issued certificate's numbers
-// never change (a correction is a new revision on a new certificate).
+// revisions: save_results() replaces the latest revision while no certificate (not even a draft
+// under review) refers to it, and starts a new one once one does, so the numbers a draft or an
+// issued certificate states never change (a correction is a new revision on a new certificate).
 #pragma once
 
 #include <triaxcal/engine/result.hpp>
