@@ -42,6 +42,31 @@ target_link_libraries(triaxcal_fuzz_parsers
     PRIVATE PkgConfig::SNDFILE)
 triaxcal_warnings(triaxcal_fuzz_parsers)
 
+# The signature checks of core/report that read files from outside (a signed PDF, a signed DCC),
+# compiled here for the same reason: the verifiers and what they call, not the PDF and DCC
+# writers, Qt Gui or libqrencode. read_dcc_identity sits in dcc_schema.cpp beside the schema
+# validation, whose Q_INIT_RESOURCE needs the embedded schemas linked, hence schemas.qrc with
+# AUTORCC (the schemas are not compiled unless validate_dcc is called, which no target does).
+find_package(OpenSSL 3 REQUIRED)
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+pkg_check_modules(XMLSEC REQUIRED IMPORTED_TARGET xmlsec1-openssl)
+set(_report ${PROJECT_SOURCE_DIR}/core/report)
+add_library(triaxcal_fuzz_signatures STATIC
+    ${_report}/src/pdf_signature.cpp
+    ${_report}/src/pdf_objects.cpp
+    ${_report}/src/pdf_cms.cpp
+    ${_report}/src/lab_key.cpp      # check_lab_key, summarize_certificate
+    ${_report}/src/xml_signature.cpp
+    ${_report}/src/dcc_schema.cpp
+    ${_report}/schemas/schemas.qrc
+)
+target_include_directories(triaxcal_fuzz_signatures PUBLIC ${_report}/include ${_engine}/include)
+target_link_libraries(triaxcal_fuzz_signatures
+    PUBLIC Qt6::Core OpenSSL::Crypto
+    PRIVATE PkgConfig::LIBXML2 PkgConfig::XMLSEC)
+triaxcal_warnings(triaxcal_fuzz_signatures)
+set_target_properties(triaxcal_fuzz_signatures PROPERTIES AUTOMOC OFF AUTORCC ON)
+
 add_custom_target(fuzzers)
 set(_fuzz_artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
 file(MAKE_DIRECTORY ${_fuzz_artifacts})
@@ -98,6 +123,12 @@ triaxcal_add_fuzzer(NAME fuzz_mems_raw SOURCE fuzz_mems_raw.cpp
     CORPUS ${_corpora}/mems_raw MAX_LEN 1024)
 triaxcal_add_fuzzer(NAME fuzz_signal_csv SOURCE fuzz_signal_csv.cpp
     CORPUS ${_corpora}/signal_csv MAX_LEN 4096)
+# Signed PDFs are at least the 16 KiB /Contents placeholder as sign_pdf writes them; the compact
+# seeds (the placeholder shrunk, re-signed) leave the fuzzer room to mutate what is parsed.
+triaxcal_add_fuzzer(NAME fuzz_pdf_signature SOURCE fuzz_pdf_signature.cpp
+    CORPUS ${_corpora}/pdf_signature MAX_LEN 65536 LIBS triaxcal_fuzz_signatures)
+triaxcal_add_fuzzer(NAME fuzz_dcc_identity SOURCE fuzz_dcc_identity.cpp
+    CORPUS ${_corpora}/dcc_identity MAX_LEN 65536 LIBS triaxcal_fuzz_signatures)
 # The TXB/1 frame parser (FORMATS.md §5), once its target exists.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_txb_frames.cpp)
     triaxcal_add_fuzzer(NAME fuzz_txb_frames SOURCE fuzz_txb_frames.cpp

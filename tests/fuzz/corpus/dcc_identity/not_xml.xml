@@ -1,0 +1,1 @@
+<dcc:digitalCalibrationCertificate xmlns:dcc="https://ptb.de/dcc"><dcc:comment>
