@@ -9,3 +9,9 @@ triaxcal_add_test(NAME test_evaluation SOURCES test_evaluation.cpp sim_run.hpp s
     LIBS triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_result_json SOURCES test_result_json.cpp synthetic_run.hpp
     LIBS triaxcal_session LABELS unit)
+# Review, signatures and certificates (issue 6).
+triaxcal_add_test(NAME test_review SOURCES test_review.cpp certificate_lab.hpp synthetic_run.hpp
+    LIBS triaxcal_session LABELS integration)
+triaxcal_add_test(NAME test_certificate_issue SOURCES test_certificate_issue.cpp
+    certificate_lab.hpp synthetic_run.hpp LIBS triaxcal_session LABELS integration)
+target_compile_definitions(test_certificate_issue PRIVATE ${report_tools})

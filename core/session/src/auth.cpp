@@ -13,7 +13,6 @@ namespace triaxcal::session {
 namespace {
 
 // Audit reasons: stored in the records, so fixed English rather than translated.
-constexpr const char* reason_sign_in = "sign-in";
 constexpr const char* reason_first_start = "first start: the laboratory and its administrator";
 constexpr const char* reason_user_created = "user created by an administrator";
 constexpr const char* reason_user_edited = "user edited by an administrator";
@@ -180,7 +179,7 @@ bool verify_sign_in(const SignInCredentials& credentials, std::string_view passw
 
 Result<store::User> record_sign_in_attempt(store::Database& db,
                                            const SignInCredentials& credentials, bool password_ok,
-                                           const QDateTime& now_utc) {
+                                           const QDateTime& now_utc, std::string_view reason) {
     if (!credentials.user) {
         return make_error(std::string(wrong_credentials_message));
     }
@@ -196,7 +195,7 @@ Result<store::User> record_sign_in_attempt(store::Database& db,
         // Verified against a hash that has been replaced since: neither a success nor a failure.
         return make_error("the password was changed meanwhile: sign in again");
     }
-    const store::Actor actor = actor_of(user, reason_sign_in);
+    const store::Actor actor = actor_of(user, std::string(reason));
     if (!password_ok || !user.password_hash) {
         // An expired lockout starts a fresh count.
         const int before = user.locked_until ? 0 : user.failed_attempts;

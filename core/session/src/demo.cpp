@@ -4,6 +4,9 @@
 #include <triaxcal/rig/sim/physics.hpp>
 #include <triaxcal/session/calibration_setup.hpp>
 #include <triaxcal/session/demo.hpp>
+#include <triaxcal/session/auth.hpp>
+#include <triaxcal/store/conditions.hpp>
+#include <triaxcal/store/customers.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/planes.hpp>
@@ -37,13 +40,46 @@ Result<std::int64_t> id_or_insert(Result<std::optional<T>> found, auto&& insert)
 
 Result<std::int64_t> demo_user(store::Database& db, const std::string& name,
                                const std::string& full_name, store::Role role) {
-    return id_or_insert(store::find_user(db, name), [&] {
-        store::User u;
-        u.username = name;
-        u.full_name = full_name;
-        u.role = role;
-        return store::insert_user(db, demo_setup, u);
-    });
+    auto found = store::find_user(db, name);
+    if (!found) {
+        return found.error();
+    }
+    if (*found && (*found)->password_hash) {
+        return (*found)->id;
+    }
+    // The demo signs its certificates with these users, so they have the documented demo
+    // password (a database made by an older version has them without one).
+    auto hash = hash_password(demo_password);
+    if (!hash) {
+        return hash.error();
+    }
+    if (*found) {
+        auto set = store::set_password_hash(db, demo_setup, (*found)->id, *hash);
+        return set ? Result<std::int64_t>((*found)->id) : Result<std::int64_t>(set.error());
+    }
+    store::User u;
+    u.username = name;
+    u.full_name = full_name;
+    u.role = role;
+    u.password_hash = *hash;
+    return store::insert_user(db, demo_setup, u);
+}
+
+Result<std::int64_t> demo_customer(store::Database& db) {
+    auto customers = store::list_customers(db);
+    if (!customers) {
+        return customers.error();
+    }
+    for (const store::Customer& c : *customers) {
+        if (c.name == demo_customer_name) {
+            return c.id;
+        }
+    }
+    store::Customer c;
+    c.name = demo_customer_name;
+    c.address = "Simulated customer, 10135 Torino, Italy";
+    c.contact = "customer@triaxcal.invalid";
+    return store::insert_customer(db, demo_setup, c);
 }
 
 Result<std::int64_t> demo_reference(store::Database& db, const rig::sim::SimConfig& sim) {
@@ -142,6 +178,17 @@ Result<std::optional<std::int64_t>> usable_characterisation(store::Database& db,
     return std::optional<std::int64_t>((*ch)->id);
 }
 
+/// What the demo records as the laboratory's conditions: the simulated bench's room.
+store::ConditionsReading simulated_room(store::ConditionsStage stage) {
+    store::ConditionsReading r;
+    r.stage = stage;
+    r.temperature_c = 23.0;
+    r.relative_humidity_percent = 45.0;
+    r.pressure_hpa = 1013.0;
+    r.notes = "the simulated bench's room (demonstration)";
+    return r;
+}
+
 } // namespace
 
 std::vector<double> fast_demo_frequencies() {
@@ -189,6 +236,11 @@ Result<DemoLab> prepare_demo_lab(store::Database& db, const rig::sim::SimConfig&
         }
         lab.operator_id = *op;
         lab.metrologist_id = *met;
+        auto customer = demo_customer(db);
+        if (!customer) {
+            return customer.error();
+        }
+        lab.customer_id = *customer;
         const auto& id = sim.mems.identity;
         auto device = id_or_insert(store::find_device(db, id.vendor, id.part, id.serial), [&] {
             store::Device d;
@@ -324,7 +376,8 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
         }
         CalibrationRequest request;
         request.device_id = options.device_id.value_or(lab->device_id);
-        request.customer_id = options.customer_id;
+        request.customer_id = options.customer_id ? options.customer_id
+                                                  : std::optional<std::int64_t>(lab->customer_id);
         request.reference_calibration_id = reference_calibration_id;
         request.operator_id = operator_actor.user_id.value_or(lab->operator_id);
         request.plan = plan;
@@ -333,7 +386,9 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
         request.rig_config = rig_config;
         request.characterisations = characterisation;
         request.plan_extra.insert(QStringLiteral("demo"), demo_tag(options));
-        request.conditions = options.conditions;
+        // The simulated bench's room when nobody read real instruments (the CLI's demo).
+        request.conditions = options.conditions ? options.conditions
+                                                : std::optional(simulated_room(store::ConditionsStage::start));
         auto id = create_calibration_session(db, operator_actor, request);
         if (!id) {
             return id.error();
@@ -345,6 +400,22 @@ Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
         return report.error();
     }
     run.report = *report;
+    if (!options.conditions && report->outcome == RunOutcome::completed) {
+        auto readings = store::list_conditions(db, run.session_id);
+        if (!readings) {
+            return readings.error();
+        }
+        const bool ended = std::any_of(readings->begin(), readings->end(), [](const auto& r) {
+            return r.stage == store::ConditionsStage::end;
+        });
+        if (!ended) {
+            store::ConditionsReading end = simulated_room(store::ConditionsStage::end);
+            end.session_id = run.session_id;
+            if (auto ok = store::record_conditions(db, operator_actor, end); !ok) {
+                return ok.error();
+            }
+        }
+    }
     return run;
 }
 

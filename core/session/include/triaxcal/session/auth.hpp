@@ -77,10 +77,12 @@ bool verify_sign_in(const SignInCredentials& credentials, std::string_view passw
 /// the time it unlocks; a wrong password counts a failure (the max_failed_attempts-th locks the
 /// account for lockout_duration); a right password on a deactivated account is refused; success
 /// clears the failures and sets last_login_at. Writes are audited with the user as actor and the
-/// reason "sign-in". Returns the user as stored after the attempt.
+/// reason "sign-in" (or `reason`: an electronic signature re-asks the password the same way, and
+/// its failures count towards the same lockout). Returns the user as stored after the attempt.
 Result<store::User> record_sign_in_attempt(store::Database& db,
                                            const SignInCredentials& credentials, bool password_ok,
-                                           const QDateTime& now_utc);
+                                           const QDateTime& now_utc,
+                                           std::string_view reason = "sign-in");
 
 /// The three steps in one call (blocks for the verification).
 Result<store::User> sign_in(store::Database& db, std::string_view username,

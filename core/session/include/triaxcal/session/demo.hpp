@@ -9,6 +9,7 @@
 #include <triaxcal/engine/correction.hpp>
 #include <triaxcal/engine/result.hpp>
 #include <triaxcal/rig/sim/sim_config.hpp>
+#include <triaxcal/session/certificate_issue.hpp>
 #include <triaxcal/session/plan.hpp>
 #include <triaxcal/session/sequencer.hpp>
 #include <triaxcal/store/conditions.hpp>
@@ -17,6 +18,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 
 namespace triaxcal::session {
 
@@ -57,9 +59,15 @@ std::vector<double> fast_demo_frequencies();
 /// reference certificate dated `today`, YYYY-MM-DD: calibrated 90 days before, due a year later).
 rig::sim::SimConfig demo_sim_config(std::uint64_t seed, const std::string& today);
 
+/// The password of the demo laboratory's users (demo-operator, demo-metrologist), with which the
+/// demo signs its certificates. Documented, so never use the demo users in a real laboratory.
+inline constexpr std::string_view demo_password = "triaxcal-demo";
+inline constexpr const char* demo_customer_name = "Demonstration customer";
+
 struct DemoLab {
     std::int64_t operator_id = 0;
     std::int64_t metrologist_id = 0;
+    std::int64_t customer_id = 0;
     std::int64_t device_id = 0;
     std::int64_t reference_calibration_id = 0;
     std::map<std::string, std::int64_t> planes; ///< code → plane id
@@ -81,5 +89,11 @@ struct DemoRun {
 Result<DemoRun> run_demo(store::Database& db, const DemoOptions& options,
                          const SequencerHooks& hooks, SequencerControl& control,
                          rig::Rig* bench = nullptr);
+
+/// The end of the demo, after the evaluation: the laboratory key (created on first use), a
+/// certificate draft, the signatures performed (demo-operator), reviewed and approved
+/// (demo-metrologist) with the demo password, and the issue. A session whose latest result is
+/// already issued gives that certificate; one evaluated again after its issue is reissued.
+Result<IssuedFiles> certify_demo(store::Database& db, std::int64_t session_id);
 
 } // namespace triaxcal::session
