@@ -8,8 +8,11 @@ add_executable(triaxcal-cli
     command_demo.cpp
     command_analyze.cpp
     command_db.cpp
+    command_verify.cpp
+    command_certificate.cpp
 )
-target_link_libraries(triaxcal-cli PRIVATE triaxcal_session triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core)
+target_link_libraries(triaxcal-cli PRIVATE triaxcal_session triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core Qt6::Gui)
 target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")
 triaxcal_warnings(triaxcal-cli)
+triaxcal_pch(triaxcal-cli PARTS Core Sql Eigen)
 install(TARGETS triaxcal-cli RUNTIME DESTINATION bin)

@@ -58,5 +58,7 @@ int run_mems(Context& context);
 int run_demo(Context& context);
 int run_analyze(Context& context);
 int run_db(Context& context);
+int run_verify(Context& context);
+int run_certificate(Context& context);
 
 } // namespace triaxcal::cli

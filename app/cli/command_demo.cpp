@@ -1,5 +1,6 @@
-// triaxcal-cli demo: a complete calibration on the simulated rig, headless (FORMATS.md §1).
-// Until certificates exist, it stops after the result: DIR/result.json.
+// triaxcal-cli demo: a complete calibration on the simulated rig, headless (FORMATS.md §1): the
+// planes characterised, every position swept, the evaluation (DIR/result.json), the signatures
+// of the demo users and the issued certificate (DIR/certificate.pdf, DIR/certificate.xml).
 #include "cli.hpp"
 
 #include <triaxcal/session/demo.hpp>
@@ -73,10 +74,25 @@ int demo_finish(Context& context, store::Database& db, std::int64_t session_id,
         }
         summary.insert(QStringLiteral("run_directory"), QFileInfo(export_dir).absoluteFilePath());
     }
+    context.err << "demo: signing (demo-operator, demo-metrologist) and issuing the certificate"
+                << Qt::endl;
+    auto issued = session::certify_demo(db, session_id);
+    if (!issued) {
+        return fail(context, exit_work_failed,
+                    QStringLiteral("the certificate: ") + to_qstring(issued.error().message));
+    }
+    if (auto ok = session::export_certificate(db, issued->certificate, out_dir); !ok) {
+        return fail(context, exit_work_failed, to_qstring(ok.error().message));
+    }
+    summary.insert(QStringLiteral("certificate"), to_qstring(issued->certificate.number));
+    summary.insert(QStringLiteral("certificate_pdf"), out_dir + QStringLiteral("/certificate.pdf"));
+    summary.insert(QStringLiteral("certificate_xml"), out_dir + QStringLiteral("/certificate.xml"));
     if (context.json) {
         print_json(context, summary);
     } else {
-        context.out << "result: " << result_path << '\n';
+        context.out << "result: " << result_path << '\n'
+                    << "certificate " << to_qstring(issued->certificate.number) << ": " << out_dir
+                    << "/certificate.pdf, " << out_dir << "/certificate.xml" << '\n';
         context.out.flush();
     }
     return evaluation->not_evaluated.empty() ? exit_success : exit_work_failed;
@@ -88,8 +104,10 @@ int run_demo(Context& context) {
     QCommandLineParser parser;
     parser.setApplicationDescription(
         QStringLiteral("A complete calibration on the simulated rig: characterise the planes, "
-                       "sweep every position, evaluate; writes DIR/result.json. Run again with "
-                       "the same database and --out, it resumes an interrupted session."));
+                       "sweep every position, evaluate, sign with the demo users and issue the "
+                       "certificate; writes DIR/result.json, DIR/certificate.pdf and "
+                       "DIR/certificate.xml. Run again with the same database and --out, it "
+                       "resumes an interrupted session."));
     parser.addOption(
         {QStringLiteral("out"), QStringLiteral("Output folder."), QStringLiteral("DIR")});
     parser.addOption({QStringLiteral("seed"),
@@ -133,9 +151,11 @@ int run_demo(Context& context) {
                     QStringLiteral("--out: cannot create the folder ") + out_dir);
     }
     options.tag = out_dir.toStdString();
-    // A completed session without its result (stopped while evaluating) is evaluated again;
-    // with the result there, the same command calibrates anew.
-    options.reuse_completed = !QFileInfo::exists(out_dir + QStringLiteral("/result.json"));
+    // A completed session without its files (stopped while evaluating or certifying) is taken
+    // up again; with the certificate there, the same command calibrates anew.
+    options.reuse_completed =
+        !QFileInfo::exists(out_dir + QStringLiteral("/result.json")) ||
+        !QFileInfo::exists(out_dir + QStringLiteral("/certificate.xml"));
 
     auto db = open_database(context);
     if (!db) {

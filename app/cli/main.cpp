@@ -3,8 +3,11 @@
 #include "cli.hpp"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
+#include <memory>
+#include <string_view>
 
 namespace {
 
@@ -26,6 +29,10 @@ constexpr CommandEntry commands[] = {
      triaxcal::cli::run_demo},
     {"analyze", "evaluate a recorded run directory into a result file",
      triaxcal::cli::run_analyze},
+    {"certificate", "review, sign, issue and export certificates (status, prepare, sign, …)",
+     triaxcal::cli::run_certificate},
+    {"verify", "check a certificate (PDF or DCC XML) against its signature and the database",
+     triaxcal::cli::run_verify},
     {"db", "database integrity check, online backup, audit trail", triaxcal::cli::run_db},
 };
 
@@ -33,17 +40,41 @@ void print_usage(QTextStream& stream) {
     stream << "Usage: triaxcal-cli [--db PATH] [--json] <command> [options]\n\n"
               "Commands:\n";
     for (const auto& c : commands) {
-        stream << "  " << QString::fromLatin1(c.name).leftJustified(10) << c.summary << '\n';
+        stream << "  " << QString::fromLatin1(c.name).leftJustified(12) << c.summary << '\n';
     }
     stream << "\nRun 'triaxcal-cli <command> --help' for a command's options.\n"
               "Exit status: 0 success, 1 the work failed, 2 bad usage or bad input.\n";
     stream.flush();
 }
 
+/// Whether the command (the first argument that is neither an option nor --db's value) renders
+/// a PDF: demo and certificate.
+bool needs_fonts(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a = argv[i];
+        if (a == "--db") {
+            ++i;
+        } else if (!a.starts_with('-')) {
+            return a == "demo" || a == "certificate";
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
+    // The commands that typeset a PDF certificate need a QGuiApplication for its fonts; headless,
+    // on the offscreen platform unless the caller chose another. The others stay GUI-less.
+    std::unique_ptr<QCoreApplication> app;
+    if (needs_fonts(argc, argv)) {
+        if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        }
+        app = std::make_unique<QGuiApplication>(argc, argv);
+    } else {
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("triaxcal"));
     QCoreApplication::setOrganizationName(QStringLiteral("TriaxCal"));
     QCoreApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));

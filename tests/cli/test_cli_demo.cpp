@@ -9,7 +9,15 @@
 // The ground truth comes from the simulator's own model of the sensor
 // (SimulatedRig::mems_sensitivity_at), not from anything the engine computes.
 #include <triaxcal/rig/sim/simulated_rig.hpp>
+#include <triaxcal/session/auth.hpp>
 #include <triaxcal/session/demo.hpp>
+#include <triaxcal/session/lab_identity.hpp>
+#include <triaxcal/store/conditions.hpp>
+#include <triaxcal/store/customers.hpp>
+#include <triaxcal/store/devices.hpp>
+#include <triaxcal/store/laboratory.hpp>
+#include <triaxcal/store/sessions.hpp>
+#include <triaxcal/store/users.hpp>
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/planes.hpp>
 
@@ -20,6 +28,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -37,9 +46,13 @@ struct Run {
     QByteArray err;
 };
 
-Run cli(const QStringList& args, int timeout_ms = 900'000) {
+Run cli(const QStringList& args, int timeout_ms = 900'000, const QByteArray& input = {}) {
     QProcess p;
     p.start(QStringLiteral(TRIAXCAL_CLI), args);
+    if (!input.isEmpty()) {
+        p.write(input);
+    }
+    p.closeWriteChannel();
     p.waitForFinished(timeout_ms);
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
             p.readAllStandardError()};
@@ -84,6 +97,32 @@ double max_spurious(store::Database& db, double f) {
         }
     }
     return worst;
+}
+
+/// Runs an independent tool (xmllint, xmlsec1, pdfsig): exit code and merged output.
+std::pair<int, QString> tool(const QString& program, const QStringList& args,
+                             const QString& env = {}) {
+    QProcess p;
+    QProcessEnvironment e = QProcessEnvironment::systemEnvironment();
+    if (!env.isEmpty()) {
+        e.insert(env.section(QLatin1Char('='), 0, 0), env.section(QLatin1Char('='), 1));
+    }
+    p.setProcessEnvironment(e);
+    p.setProcessChannelMode(QProcess::MergedChannels);
+    p.start(program, args);
+    p.waitForFinished(120000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAll())};
+}
+
+QByteArray read_file(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+bool write_file(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size();
 }
 
 /// The result without what names this database's rows or session (ids, uuid).
@@ -270,6 +309,166 @@ private slots:
         QVERIFY2(
             agree(comparable(whole_), comparable(read_json(out)), QStringLiteral("result"), why),
             qPrintable(QStringLiteral("analyze of the export: ") + why));
+    }
+
+    // The demo ends by issuing both files, signed by the demo users: the DCC passes the official
+    // schemas offline and the stock xmlsec1, the PDF's signature poppler's pdfsig; `verify`
+    // accepts them and refuses one changed byte; `db check` refuses a changed row.
+    void the_demo_issues_a_signed_certificate_that_verify_checks() {
+        const QString out = dir_.filePath(QStringLiteral("a"));
+        const QString db = dir_.filePath(QStringLiteral("a.sqlite"));
+        const QString pdf = out + QStringLiteral("/certificate.pdf");
+        const QString xml = out + QStringLiteral("/certificate.xml");
+        QVERIFY(QFile::exists(pdf) && QFile::exists(xml));
+        const QString schemas = QStringLiteral(TRIAXCAL_SCHEMAS);
+        auto [lint, lint_out] = tool(QStringLiteral(TRIAXCAL_XMLLINT),
+                                     {QStringLiteral("--nonet"), QStringLiteral("--noout"),
+                                      QStringLiteral("--schema"),
+                                      schemas + QStringLiteral("/triaxcal_certificate_v1.xsd"), xml},
+                                     QStringLiteral("XML_CATALOG_FILES=") + schemas +
+                                         QStringLiteral("/catalog.xml"));
+        QVERIFY2(lint == 0, qPrintable(lint_out));
+        Run key = cli({QStringLiteral("--db"), db, QStringLiteral("certificate"),
+                       QStringLiteral("key")});
+        QVERIFY2(key.code == 0 && key.out.startsWith("-----BEGIN CERTIFICATE-----"),
+                 key.err.constData());
+        QVERIFY(write_file(dir_.filePath(QStringLiteral("lab.pem")), key.out));
+        auto [xmlsec, xmlsec_out] =
+            tool(QStringLiteral(TRIAXCAL_XMLSEC1),
+                 {QStringLiteral("--verify"), QStringLiteral("--enabled-reference-uris"),
+                  QStringLiteral("empty"), QStringLiteral("--trusted-pem"),
+                  dir_.filePath(QStringLiteral("lab.pem")), xml});
+        QVERIFY2(xmlsec == 0, qPrintable(xmlsec_out));
+        auto [pdfsig, pdfsig_out] = tool(QStringLiteral(TRIAXCAL_PDFSIG), {pdf});
+        QVERIFY2(pdfsig_out.contains(QStringLiteral("Signature is Valid")), qPrintable(pdfsig_out));
+        QVERIFY2(pdfsig_out.contains(QStringLiteral("TriaxCal demonstration laboratory")),
+                 qPrintable(pdfsig_out));
+
+        for (const QString& file : {pdf, xml}) {
+            Run ok = cli({QStringLiteral("--db"), db, QStringLiteral("--json"),
+                          QStringLiteral("verify"), file});
+            QVERIFY2(ok.code == 0, (ok.out + ok.err).constData());
+            const QJsonObject v = QJsonDocument::fromJson(ok.out).object();
+            QVERIFY(v.value(QStringLiteral("intact")).toBool());
+            QCOMPARE(v.value(QStringLiteral("status")).toString(), QStringLiteral("issued"));
+            QByteArray bytes = read_file(file);
+            const qsizetype at = bytes.size() / 2;
+            bytes[at] = static_cast<char>(bytes[at] ^ 0x20);
+            const QString changed = file + QStringLiteral(".changed");
+            QVERIFY(write_file(changed, bytes));
+            Run bad = cli({QStringLiteral("--db"), db, QStringLiteral("verify"), changed});
+            QVERIFY2(bad.code == 1, (bad.out + bad.err).constData());
+        }
+
+        // A row of the certificate changed behind TriaxCal's back, in a backup copy.
+        const QString copy = dir_.filePath(QStringLiteral("tampered.sqlite"));
+        Run backup = cli({QStringLiteral("--db"), db, QStringLiteral("db"), QStringLiteral("backup"),
+                          copy});
+        QVERIFY2(backup.code == 0, backup.err.constData());
+        Run clean = cli({QStringLiteral("--db"), copy, QStringLiteral("db"), QStringLiteral("check")});
+        QVERIFY2(clean.code == 0, (clean.out + clean.err).constData());
+        {
+            auto opened = store::Database::open(copy);
+            QVERIFY(opened);
+            QSqlQuery q(opened->connection());
+            QVERIFY(q.exec(QStringLiteral("DROP TRIGGER certificates_issued_immutable")));
+            QVERIFY(q.exec(QStringLiteral(
+                "UPDATE certificates SET issued_at = '2020-01-01T00:00:00.000Z'")));
+            QVERIFY(q.exec(QStringLiteral(
+                "CREATE TRIGGER certificates_issued_immutable BEFORE UPDATE ON certificates "
+                "BEGIN SELECT 1; END")));
+        }
+        Run check = cli({QStringLiteral("--db"), copy, QStringLiteral("--json"),
+                         QStringLiteral("db"), QStringLiteral("check")});
+        QCOMPARE(check.code, 1);
+        bool named = false;
+        for (const QJsonValue& f :
+             QJsonDocument::fromJson(check.out).object().value(QStringLiteral("findings")).toArray()) {
+            named = named ||
+                    (f.toObject().value(QStringLiteral("table")).toString() == QLatin1String("certificates") &&
+                     f.toObject().value(QStringLiteral("code")).toString() == QLatin1String("data_changed"));
+        }
+        QVERIFY2(named, check.out.constData());
+    }
+
+    // The review workflow headless: prepare, sign with the password on standard input (a wrong
+    // one and an operator's approval refused), issue, export; on an analysed run.
+    void the_review_runs_headless() {
+        const QString db = dir_.filePath(QStringLiteral("review.sqlite"));
+        Run analyzed = cli({QStringLiteral("--db"), db, QStringLiteral("analyze"),
+                            dir_.filePath(QStringLiteral("a-run")), QStringLiteral("--out"),
+                            dir_.filePath(QStringLiteral("review.json")), QStringLiteral("--trials"),
+                            QStringLiteral("10000")});
+        QVERIFY2(analyzed.code == 0, analyzed.err.right(2000).constData());
+        const QString uuid = read_json(dir_.filePath(QStringLiteral("review.json")))
+                                 .value(QStringLiteral("session"))
+                                 .toObject()
+                                 .value(QStringLiteral("uuid"))
+                                 .toString();
+        QVERIFY(!uuid.isEmpty());
+        std::int64_t operator_id = 0;
+        {
+            auto opened = store::Database::open(db);
+            QVERIFY(opened);
+            const store::Actor a{std::nullopt, "tester", "review test set-up"};
+            QVERIFY(store::save_laboratory(*opened, a, {"Lab", "Via 1, Torino", "", "", {}}));
+            auto session = store::find_session(*opened, uuid.toStdString());
+            QVERIFY(session && *session);
+            operator_id = (*session)->operator_id;
+            auto customer = store::insert_customer(*opened, a, {0, "Customer", "Via 2", "", {}});
+            auto device = store::get_device(*opened, (*session)->device_id);
+            QVERIFY(customer && device);
+            device->customer_id = *customer;
+            QVERIFY(store::update_device(*opened, a, *device));
+            store::ConditionsReading r;
+            r.session_id = (*session)->id;
+            QVERIFY(store::record_conditions(*opened, a, r));
+            auto hash = session::hash_password("a long password");
+            QVERIFY(hash);
+            QVERIFY(store::set_password_hash(*opened, a, operator_id, *hash));
+            store::User m;
+            m.username = "maria";
+            m.full_name = "Maria Rossi";
+            m.role = store::Role::metrologist;
+            m.password_hash = *hash;
+            QVERIFY(store::insert_user(*opened, a, m));
+            QVERIFY(session::ensure_laboratory_key(*opened, a));
+        }
+        auto opened = store::Database::open(db);
+        const std::string operator_name = store::get_user(*opened, operator_id)->username;
+        const QString op = QString::fromStdString(operator_name);
+        const QStringList base{QStringLiteral("--db"), db, QStringLiteral("--json"),
+                               QStringLiteral("certificate")};
+        Run prepared = cli(base + QStringList{QStringLiteral("prepare"), uuid, QStringLiteral("--by"),
+                                              op, QStringLiteral("--received"),
+                                              QStringLiteral("2026-12-01"), QStringLiteral("--condition"),
+                                              QStringLiteral("as new")});
+        QVERIFY2(prepared.code == 0, prepared.err.constData());
+        QCOMPARE(QJsonDocument::fromJson(prepared.out).object().value(QStringLiteral("stage")).toString(),
+                 QStringLiteral("awaiting_performed"));
+        const auto sign = [&](const char* meaning, const QString& user, const QByteArray& password) {
+            return cli(base + QStringList{QStringLiteral("sign"), uuid, QStringLiteral("--meaning"),
+                                          QLatin1String(meaning), QStringLiteral("--user"), user},
+                       120000, password + "\n");
+        };
+        QCOMPARE(sign("performed", op, "wrong password").code, 1);
+        QVERIFY2(sign("performed", op, "a long password").code == 0, "performed");
+        Run refused = sign("reviewed", op, "a long password");
+        QCOMPARE(refused.code, 1);
+        QVERIFY2(refused.err.contains("only a metrologist"), refused.err.constData());
+        QVERIFY(sign("reviewed", QStringLiteral("maria"), "a long password").code == 0);
+        Run approved = sign("approved", QStringLiteral("maria"), "a long password");
+        QVERIFY2(approved.code == 0, approved.err.constData());
+        QCOMPARE(QJsonDocument::fromJson(approved.out).object().value(QStringLiteral("stage")).toString(),
+                 QStringLiteral("approved"));
+        const QString out = dir_.filePath(QStringLiteral("review-out"));
+        Run issued = cli(base + QStringList{QStringLiteral("issue"), uuid, QStringLiteral("--by"),
+                                            QStringLiteral("maria"), QStringLiteral("--out"), out});
+        QVERIFY2(issued.code == 0, issued.err.constData());
+        for (const char* name : {"/certificate.pdf", "/certificate.xml"}) {
+            Run v = cli({QStringLiteral("--db"), db, QStringLiteral("verify"), out + QLatin1String(name)});
+            QVERIFY2(v.code == 0, v.err.constData());
+        }
     }
 
     void killed_twenty_times_resumes_to_the_same_result() {
