@@ -123,7 +123,7 @@
         <translation>%1 s</translation>
     </message>
     <message>
-        <location line="+81"/>
+        <location line="+69"/>
         <source>&lt;h2&gt;New calibration&lt;/h2&gt;</source>
         <translation>&lt;h2&gt;Nuova taratura&lt;/h2&gt;</translation>
     </message>
@@ -181,12 +181,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+324"/>
+        <location line="+323"/>
         <source>Preparing…</source>
         <translation>Preparazione…</translation>
     </message>
     <message>
-        <location line="-321"/>
+        <location line="-320"/>
         <source>&amp;Done, continue</source>
         <translation>&amp;Fatto, continua</translation>
     </message>
@@ -281,7 +281,7 @@
         <translation>%1 punto/i di questa taratura sono stati abbandonati dopo che ogni tentativo è stato scartato (il registro qui sopra dice perché). Rimossa la causa, si possono misurare di nuovo: un tentativo in più ciascuno.</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>They cannot be measured again: %1</source>
         <translation>Non si possono misurare di nuovo: %1</translation>
     </message>
@@ -291,7 +291,7 @@
         <translation>Condizioni registrate.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Not recorded: %1</source>
         <translation>Condizioni non registrate: %1</translation>
     </message>
@@ -316,7 +316,7 @@
         <translation>nessuna taratura</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>%1 %2 (the simulated reference, entered at start)</source>
         <translation>%1 %2 (il riferimento simulato, inserito all’avvio)</translation>
     </message>
@@ -398,6 +398,97 @@
         <location line="-14"/>
         <source>The calibration was recorded, but its evaluation failed: %1</source>
         <translation>La taratura è stata registrata, ma la sua elaborazione non è riuscita: %1</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::CertificateDetailsForm</name>
+    <message>
+        <location filename="../ui/src/review_certificate.cpp" line="+33"/>
+        <source>Certificate details</source>
+        <translation>Dati del certificato</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>e.g. no visible damage</source>
+        <translation>per es. nessun danno visibile</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>One per line; none when empty</source>
+        <translation>Uno per riga; nessuno se vuoto</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>At the laboratory</source>
+        <translation>Presso il laboratorio</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>What the reissue corrects</source>
+        <translation>Che cosa corregge la riemissione</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>&amp;Received on:</source>
+        <translation>Data di &amp;ricevimento:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Condition on receipt:</source>
+        <translation>&amp;Condizioni al ricevimento:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Deviations:</source>
+        <translation>Scos&amp;tamenti dal metodo:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>R&amp;emarks:</source>
+        <translation>&amp;Note:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Place:</source>
+        <translation>&amp;Luogo:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Reason for the &amp;reissue:</source>
+        <translation>&amp;Motivo della riemissione:</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>Prepare &amp;reissue</source>
+        <translation>&amp;Prepara la riemissione</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Prepare &amp;draft</source>
+        <translation>&amp;Prepara la bozza</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A new draft that corrects the issued certificate; it is signed and issued again</source>
+        <translation>Una nuova bozza che corregge il certificato emesso; viene firmata ed emessa di nuovo</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The certificate draft from the records and these details, for review</source>
+        <translation>La bozza del certificato, ricavata dalle registrazioni e da questi dati, da sottoporre a riesame</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::CertificatePreview</name>
+    <message>
+        <location line="+33"/>
+        <source>The certificate cannot be shown: its PDF cannot be read.</source>
+        <translation>Impossibile mostrare il certificato: il suo PDF non è leggibile.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a calibration to see its certificate.</source>
+        <translation>Scegli una taratura per vederne il certificato.</translation>
     </message>
 </context>
 <context>
@@ -1128,7 +1219,7 @@
 <context>
     <name>triaxcal::ui::MainWindow</name>
     <message>
-        <location filename="../ui/src/main_window.cpp" line="+43"/>
+        <location filename="../ui/src/main_window.cpp" line="+44"/>
         <source>TriaxCal</source>
         <translation>TriaxCal</translation>
     </message>
@@ -1148,7 +1239,7 @@
         <translation>Risultati</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Reference sensors</source>
         <translation>Sensori di riferimento</translation>
     </message>
@@ -1158,22 +1249,27 @@
         <translation>Utenti</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Devices and customers</source>
         <translation>Dispositivi e clienti</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Settings</source>
         <translation>Impostazioni</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-1"/>
         <source>Planes</source>
         <translation>Piani</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="-1"/>
+        <source>Review</source>
+        <translation>Riesame</translation>
+    </message>
+    <message>
+        <location line="+26"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
@@ -1188,7 +1284,7 @@
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location line="+49"/>
+        <location line="+51"/>
         <source>The language changes when the measurement running now has ended.</source>
         <translation>La lingua cambierà al termine della misura in corso.</translation>
     </message>
@@ -2586,6 +2682,389 @@
         <location line="+25"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::ReviewPage</name>
+    <message>
+        <location filename="../ui/src/review_page.cpp" line="+54"/>
+        <source>Draft of certificate %1, for review: not valid until issued.</source>
+        <translation>Bozza del certificato %1, da riesaminare: non è valida finché non viene emessa.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Certificate %1, issued %2.</source>
+        <translation>Certificato %1, emesso il %2.</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Not ready</source>
+        <translation>Non pronta</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Awaiting the operator&apos;s signature</source>
+        <translation>In attesa della firma dell’operatore</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Awaiting review</source>
+        <translation>In attesa di riesame</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Awaiting approval</source>
+        <translation>In attesa di approvazione</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Approved</source>
+        <translation>Approvata</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Issued</source>
+        <translation>Certificato emesso</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&lt;h2&gt;Review&lt;/h2&gt;&lt;p&gt;Completed calibrations&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Riesame&lt;/h2&gt;&lt;p&gt;Tarature completate&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Calibration</source>
+        <translation>Taratura</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Stage</source>
+        <translation>Fase</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Device</source>
+        <translation>Dispositivo</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>&amp;Verify a certificate file…</source>
+        <translation>&amp;Verifica un file di certificato…</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Certificate</source>
+        <translation>Certificato</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Issue certificate</source>
+        <translation>&amp;Emetti il certificato</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Save P&amp;DF and DCC…</source>
+        <translation>Salva P&amp;DF e DCC…</translation>
+    </message>
+    <message>
+        <location line="+123"/>
+        <source>The calibrations cannot be read: %1</source>
+        <translation>Impossibile leggere le tarature: %1</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <location line="+71"/>
+        <source>%1, finished %2</source>
+        <translation>%1, terminata il %2</translation>
+    </message>
+    <message>
+        <location line="-67"/>
+        <source>Cannot be read</source>
+        <translation>Non leggibile</translation>
+    </message>
+    <message>
+        <location line="+47"/>
+        <source>&lt;h3&gt;No calibration chosen&lt;/h3&gt;&lt;p&gt;Choose a completed calibration to review it and issue its certificate.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Nessuna taratura selezionata&lt;/h3&gt;&lt;p&gt;Scegli una taratura completata per riesaminarla ed emetterne il certificato.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Choose a calibration to see its certificate.</source>
+        <translation>Scegli una taratura per vederne il certificato.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Stage: &lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>Fase: &lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Certificate %1. %2</source>
+        <translation>Certificato %1. %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;h3&gt;Calibration %1&lt;/h3&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;%3&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;Taratura %1&lt;/h3&gt;&lt;p&gt;%2&lt;/p&gt;&lt;p&gt;%3&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+56"/>
+        <source>Only a metrologist issues a certificate.</source>
+        <translation>Solo un metrologo può emettere un certificato.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Signs the PDF and the DCC with the laboratory&apos;s key and issues them</source>
+        <translation>Firma il PDF e il DCC con la chiave del laboratorio e li emette</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Preparing the draft&apos;s PDF…</source>
+        <translation>Preparazione del PDF della bozza…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Reading the issued certificate…</source>
+        <translation>Lettura del certificato emesso…</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>Preparing the reissue…</source>
+        <translation>Preparazione della riemissione…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Preparing the draft…</source>
+        <translation>Preparazione della bozza…</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Draft of certificate %1 prepared: it awaits the signatures.</source>
+        <translation>Bozza del certificato %1 preparata: è in attesa delle firme.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Issuing the certificate: signing the PDF and the DCC…</source>
+        <translation>Emissione del certificato: firma del PDF e del DCC…</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Certificate %1 issued: save its PDF and DCC to send them.</source>
+        <translation>Certificato %1 emesso: salvane il PDF e il DCC per inviarli.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Saving the certificate…</source>
+        <translation>Salvataggio del certificato…</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Saved %1.pdf and %1.xml in %2.</source>
+        <translation>%1.pdf e %1.xml salvati in %2.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Checking %1…</source>
+        <translation>Verifica di %1…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Checking the certificate file…</source>
+        <translation>Verifica del file del certificato…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 cannot be checked: %2</source>
+        <translation>Impossibile verificare %1: %2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>%1 is NOT intact (certificate %2): %3</source>
+        <translation>%1 NON è integro (certificato %2): %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 is intact, but certificate %2 was superseded by %3: use that one.</source>
+        <translation>%1 è integro, ma il certificato %2 è stato sostituito dal %3: usa quest’ultimo.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is intact: certificate %2, issued %3, signed by %4.</source>
+        <translation>%1 è integro: certificato %2, emesso il %3, firmato da %4.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Save the certificate&apos;s PDF and DCC in</source>
+        <translation>Salva il PDF e il DCC del certificato in</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Verify a certificate file</source>
+        <translation>Verifica un file di certificato</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Certificates (*.pdf *.xml);;All files (*)</source>
+        <translation>Certificati (*.pdf *.xml);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <location line="-323"/>
+        <source>The certificate cannot be shown: %1</source>
+        <translation>Impossibile mostrare il certificato: %1</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::ReviewSignaturesPanel</name>
+    <message>
+        <location filename="../ui/src/review_signatures.cpp" line="+29"/>
+        <source>Performed</source>
+        <translation>Eseguita</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Reviewed</source>
+        <translation>Riesaminata</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Approved</source>
+        <translation>Approvata</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>I performed this calibration.</source>
+        <translation>Ho eseguito questa taratura.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>I reviewed this calibration and its certificate draft.</source>
+        <translation>Ho riesaminato questa taratura e la bozza del suo certificato.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>I approve this certificate.</source>
+        <translation>Approvo questo certificato.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1 UTC</source>
+        <translation>%1 UTC</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Electronic signatures</source>
+        <translation>Firme elettroniche</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>Optional</source>
+        <translation>Facoltativo</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Sign</source>
+        <translation>&amp;Firma</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Pass&amp;word:</source>
+        <translation>Pass&amp;word:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>C&amp;omment:</source>
+        <translation>C&amp;ommento:</translation>
+    </message>
+    <message>
+        <location line="+32"/>
+        <location line="+20"/>
+        <source>Not signed</source>
+        <translation>Non firmato</translation>
+    </message>
+    <message>
+        <location line="-2"/>
+        <source>Signed before the issue</source>
+        <translation>Firmato prima dell’emissione</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Awaiting this signature</source>
+        <translation>In attesa di questa firma</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Signed by %1 (%2), %3</source>
+        <translation>Firmato da %1 (%2), %3</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>: “%1”</source>
+        <translation>: “%1”</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Choose a calibration to see its signatures.</source>
+        <translation>Scegli una taratura per vederne le firme.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>No signature can be given yet: %1</source>
+        <translation>Non è ancora possibile apporre alcuna firma: %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The certificate is issued. A correction is a reissue: prepare it above.</source>
+        <translation>Il certificato è stato emesso. Per correggerlo occorre una riemissione: preparala qui sopra.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>All three signatures are recorded: a metrologist can issue the certificate.</source>
+        <translation>Tutte e tre le firme sono registrate: un metrologo può emettere il certificato.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;%1&lt;/b&gt;</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Sign in to sign.</source>
+        <translation>Accedi per firmare.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Signing as %1 (%2). Your password confirms this electronic signature; your name, role and the date and time are recorded with it.</source>
+        <translation>Firmi come %1 (%2). La tua password conferma questa firma elettronica; insieme a essa vengono registrati il tuo nome, il tuo ruolo, la data e l’ora.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Only the operator who performed this calibration signs that it was performed.</source>
+        <translation>Solo l’operatore che ha eseguito questa taratura può firmarne l’esecuzione.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Only a metrologist reviews and approves a calibration.</source>
+        <translation>Solo un metrologo può riesaminare e approvare una taratura.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Type your password to sign.</source>
+        <translation>Digita la tua password per firmare.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Checking the password…</source>
+        <translation>Verifica della password…</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Wrong password: the signature was not recorded.</source>
+        <translation>Password errata: la firma non è stata registrata.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Signature recorded: %1 (%2), %3, “%4”</source>
+        <translation>Firma registrata: %1 (%2), %3, “%4”</translation>
     </message>
 </context>
 <context>

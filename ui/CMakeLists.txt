@@ -29,6 +29,11 @@ add_library(triaxcal_ui STATIC
     src/results_positions_tab.cpp
     src/results_gum_mc_tab.cpp
     src/results_comparison_tab.cpp
+    # Review: signatures, the certificate (issue 6)
+    src/review_page.cpp
+    src/review_signatures.cpp
+    src/review_certificate.cpp
+    src/review_jobs.cpp
     # Planes: library, plots, guided characterisation
     src/planes_page.cpp
     src/plane_plots.cpp
@@ -42,8 +47,9 @@ add_library(triaxcal::ui ALIAS triaxcal_ui)
 target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(triaxcal_ui PUBLIC triaxcal_session Qt6::Widgets
-    PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg Qt6::SerialPort QCustomPlotQt6::QCustomPlotQt6)
+    PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg Qt6::PdfWidgets Qt6::SerialPort QCustomPlotQt6::QCustomPlotQt6)
 triaxcal_warnings(triaxcal_ui)
+triaxcal_pch(triaxcal_ui PARTS Core Gui Widgets Sql Eigen)
 
 # English is the source; translations/triaxcal_<code>.ts become :/i18n/triaxcal_<code>.qm
 # (language.hpp). `cmake --build … --target update_translations` runs lupdate over the sources.

@@ -38,3 +38,8 @@ target_include_directories(test_gui_wizard PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 triaxcal_add_test(NAME test_gui_planes SOURCES test_gui_planes.cpp
     LIBS triaxcal_ui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 LABELS gui TIMEOUT 1500)
 target_include_directories(test_gui_planes PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The review and certificate screen (issue 6): draft in the PDF view, the three signatures,
+# issue, saving the PDF and DCC and checking them, over tests/session's certificate laboratory.
+triaxcal_add_test(NAME test_gui_review SOURCES test_gui_review.cpp
+    LIBS triaxcal_ui Qt6::Widgets Qt6::PdfWidgets LABELS gui TIMEOUT 900)
+target_include_directories(test_gui_review PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)

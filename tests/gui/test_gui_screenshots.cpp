@@ -2,17 +2,21 @@
 // test suite (CTest runs this program through xvfb-run with the xcb platform): sign-in, home,
 // the calibration wizard's setup and its sweep (a mounting prompt, progress and the live plots
 // fed with recorded points), the results (sensitivities, matrix, budget), reference sensors,
-// devices, users and settings. Italian ones end in _it. They are written to
-// TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
+// devices, users and settings, and the review of the demo calibration (its certificate draft in
+// the PDF view, signed by its operator, awaiting a metrologist's review). Italian ones end in _it.
+// They are written to TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
 // scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
 // the window's size and more than a few hundred colours (text, plots), not an empty frame.
 #include "calibrate_page.hpp"
 #include "planes_page.hpp"
 #include "calibration_runner.hpp"
 #include "results_page.hpp"
+#include "review_certificate.hpp"
+#include "review_page.hpp"
 
 #include <triaxcal/session/auth.hpp>
 #include <triaxcal/session/demo.hpp>
+#include <triaxcal/session/review.hpp>
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
@@ -24,7 +28,10 @@
 #include <qcustomplot.h>
 #include <QDir>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
+#include <QMenu>
+#include <QMenuBar>
 #include <QListWidget>
 #include <QPushButton>
 #include <QScopeGuard>
@@ -63,6 +70,18 @@ void shoot(QWidget& window, const QString& base_name) {
     }
     QVERIFY2(colours.size() > 100,
              qPrintable(QStringLiteral("%1: only %2 colours").arg(name).arg(colours.size())));
+}
+
+/// How many colours a widget shows in `area` (sampled), to wait for something drawn.
+int colour_count(QWidget& widget, const QRect& area) {
+    const QImage image = widget.grab(area).toImage();
+    QSet<QRgb> colours;
+    for (int y = 0; y < image.height(); y += 3) {
+        for (int x = 0; x < image.width(); x += 3) {
+            colours.insert(image.pixel(x, y));
+        }
+    }
+    return static_cast<int>(colours.size());
 }
 
 /// A dark palette like a dark desktop theme's.
@@ -248,6 +267,49 @@ private slots:
         shoot(window, QStringLiteral("users"));
         window.show_screen(ui::MainWindow::Screen::settings);
         shoot(window, QStringLiteral("settings"));
+
+        // The review: the demo calibration's draft (prepared by the administrator), signed by the
+        // demo operator, shown to the demo metrologist who reviews it next.
+        auto* review = window.findChild<ui::ReviewPage*>();
+        QVERIFY(review);
+        window.show_screen(ui::MainWindow::Screen::review);
+        QCOMPARE(review->selected_session(), std::optional<std::int64_t>(run->session_id));
+        auto* condition = window.findChild<QLineEdit*>(QStringLiteral("detailsCondition"));
+        QVERIFY(condition);
+        QTest::keyClicks(condition, QStringLiteral("No visible damage; connector clean"));
+        review->prepare_draft();
+        QTRY_VERIFY_WITH_TIMEOUT(!review->busy(), 120000);
+        auto* review_error = window.findChild<QLabel*>(QStringLiteral("reviewError"));
+        QVERIFY(review_error);
+        QVERIFY2(review->status() &&
+                     review->status()->stage == session::ReviewStage::awaiting_performed,
+                 qPrintable(review_error->text()));
+        auto performed = session::sign(
+            *db, {run->session_id, store::SignatureMeaning::performed, "demo-operator", ""},
+            session::demo_password, QDateTime::currentDateTimeUtc());
+        QVERIFY2(performed, performed ? "" : performed.error().message.c_str());
+        // Sign out (Session → Sign out) and in again as the demo metrologist.
+        QMenu* session_menu = window.menuBar()->actions().value(0)->menu();
+        QVERIFY(session_menu && !session_menu->actions().isEmpty());
+        session_menu->actions().front()->trigger();
+        QVERIFY(!context.user());
+        user->clear();
+        password->clear();
+        QTest::keyClicks(user, QStringLiteral("demo-metrologist"));
+        QTest::keyClicks(password, QString::fromLatin1(session::demo_password.data(),
+                                                       session::demo_password.size()));
+        QTest::keyClick(password, Qt::Key_Return);
+        QTRY_VERIFY_WITH_TIMEOUT(context.user().has_value(), 30000);
+        window.show_screen(ui::MainWindow::Screen::review);
+        QCOMPARE(review->status()->stage, session::ReviewStage::awaiting_review);
+        // The PDF view draws its pages on a thread of its own: wait for both pages in sight.
+        QWidget& preview = review->preview();
+        const QRect top(0, 0, preview.width(), preview.height() / 2);
+        const QRect bottom(0, preview.height() * 4 / 5, preview.width(), preview.height() / 5);
+        QTRY_VERIFY_WITH_TIMEOUT(!review->rendering() && colour_count(preview, top) > 100 &&
+                                     colour_count(preview, bottom) > 30,
+                                 60000);
+        shoot(window, QStringLiteral("review"));
         QVERIFY(ui::use_language(QStringLiteral("en")));
     }
 };

@@ -7,6 +7,7 @@
 #include "planes_page.hpp"
 #include "references_page.hpp"
 #include "results_page.hpp"
+#include "review_page.hpp"
 #include "settings_page.hpp"
 #include "sign_in_page.hpp"
 #include "users_page.hpp"
@@ -53,19 +54,22 @@ void MainWindow::build() {
     auto* layout = new QHBoxLayout(application);
     navigation_ = new QListWidget(application);
     navigation_->setObjectName(QStringLiteral("navigation"));
-    navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Reference sensors"),
-                           tr("Planes"), tr("Devices and customers"), tr("Users"), tr("Settings")});
+    navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Review"),
+                           tr("Reference sensors"), tr("Planes"), tr("Devices and customers"),
+                           tr("Users"), tr("Settings")});
     navigation_->setMaximumWidth(navigation_->sizeHintForColumn(0) + 32);
     screens_ = new QStackedWidget(application);
     home_ = new HomePage(context_, screens_);
     calibrate_ = new CalibratePage(context_, screens_);
     results_ = new ResultsPage(context_, screens_);
+    review_ = new ReviewPage(context_, screens_);
     planes_ = new PlanesPage(context_, screens_);
     auto* users = new UsersPage(context_);
     auto* settings = new SettingsPage(context_);
     screens_->addWidget(home_);
     screens_->addWidget(calibrate_);
     screens_->addWidget(results_);
+    screens_->addWidget(review_);
     screens_->addWidget(new ReferencesPage(context_));
     screens_->addWidget(planes_);
     screens_->addWidget(new DevicesPage(context_));
@@ -82,10 +86,12 @@ void MainWindow::build() {
 
     connect(navigation_, &QListWidget::currentRowChanged, screens_, [this](int row) {
         screens_->setCurrentIndex(row);
-        if (row == 1) {
+        if (row == static_cast<int>(Screen::calibrate)) {
             calibrate_->refresh();
-        } else if (row == 0) {
+        } else if (row == static_cast<int>(Screen::home)) {
             home_->refresh();
+        } else if (row == static_cast<int>(Screen::review)) {
+            review_->refresh();
         } else if (row == static_cast<int>(Screen::planes)) {
             planes_->refresh();
         }

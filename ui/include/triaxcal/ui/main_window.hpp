@@ -1,6 +1,6 @@
 // The application window: sign-in (or the first start's laboratory setup) first, then a
-// navigation list on the left (Home, Calibrate, Results, Reference sensors, Planes, Devices and
-// customers, Users, Settings) over the screens. A language chosen in Settings applies at once:
+// navigation list on the left (Home, Calibrate, Results, Review, Reference sensors, Planes,
+// Devices and customers, Users, Settings) over the screens. A language chosen in Settings applies at once:
 // the window builds its screens again in it (after a running measurement has ended). Screens talk
 // to each other only through this window's connections and the shared AppContext.
 #pragma once
@@ -18,6 +18,7 @@ class CalibratePage;
 class HomePage;
 class PlanesPage;
 class ResultsPage;
+class ReviewPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -26,7 +27,17 @@ public:
     explicit MainWindow(AppContext& context, QWidget* parent = nullptr);
 
     /// In the navigation list's order (its row is the screen's value).
-    enum class Screen { home, calibrate, results, references, planes, devices, users, settings };
+    enum class Screen {
+        home,
+        calibrate,
+        results,
+        review,
+        references,
+        planes,
+        devices,
+        users,
+        settings
+    };
     void show_screen(Screen screen);
 
 signals:
@@ -54,6 +65,7 @@ private:
     HomePage* home_ = nullptr;
     CalibratePage* calibrate_ = nullptr;
     ResultsPage* results_ = nullptr;
+    ReviewPage* review_ = nullptr;
     PlanesPage* planes_ = nullptr;
     QString pending_language_;
 };
