@@ -22,7 +22,6 @@ set(SANITIZE "" CACHE STRING "Semicolon-separated sanitizers for every target, e
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TriaxcalWarnings)
-include(TriaxcalPch)
 
 if(SANITIZE)
     list(JOIN SANITIZE "," _sanitizers)

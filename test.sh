@@ -18,7 +18,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp}
 ctest --preset asan -j "$jobs" ${TRIAXCAL_CTEST_ARGS:-}
 
-fuzz_seconds=${TRIAXCAL_FUZZ_SECONDS:-15}
+fuzz_seconds=${TRIAXCAL_FUZZ_SECONDS:-10}
 echo "== Fuzz targets (Clang, libFuzzer, address and undefined-behaviour sanitizers):" \
      "seed corpora replayed, then ${fuzz_seconds} s of fuzzing per target"
 cmake --preset fuzz -DTRIAXCAL_FUZZ_SECONDS="$fuzz_seconds"

@@ -49,7 +49,6 @@ target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(triaxcal_ui PUBLIC triaxcal_session Qt6::Widgets
     PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg Qt6::PdfWidgets Qt6::SerialPort QCustomPlotQt6::QCustomPlotQt6)
 triaxcal_warnings(triaxcal_ui)
-triaxcal_pch(triaxcal_ui PARTS Core Gui Widgets Sql Eigen)
 
 # English is the source; translations/triaxcal_<code>.ts become :/i18n/triaxcal_<code>.qm
 # (language.hpp). `cmake --build … --target update_translations` runs lupdate over the sources.

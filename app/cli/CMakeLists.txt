@@ -14,5 +14,4 @@ add_executable(triaxcal-cli
 target_link_libraries(triaxcal-cli PRIVATE triaxcal_session triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core Qt6::Gui)
 target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")
 triaxcal_warnings(triaxcal-cli)
-triaxcal_pch(triaxcal-cli PARTS Core Sql Eigen)
 install(TARGETS triaxcal-cli RUNTIME DESTINATION bin)

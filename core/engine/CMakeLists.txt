@@ -22,4 +22,3 @@ target_link_libraries(triaxcal_engine
 target_compile_options(triaxcal_engine PRIVATE -fopenmp-simd)
 set_target_properties(triaxcal_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 triaxcal_warnings(triaxcal_engine)
-triaxcal_pch(triaxcal_engine PARTS Eigen)

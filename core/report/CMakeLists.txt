@@ -33,5 +33,4 @@ target_link_libraries(triaxcal_report PUBLIC triaxcal_engine Qt6::Core Qt6::Gui)
 target_link_libraries(triaxcal_report PRIVATE PkgConfig::LIBXML2 PkgConfig::XMLSEC
     PkgConfig::QRENCODE OpenSSL::Crypto)
 triaxcal_warnings(triaxcal_report)
-triaxcal_pch(triaxcal_report PARTS Core Gui)
 set_target_properties(triaxcal_report PROPERTIES AUTOMOC OFF AUTORCC ON)

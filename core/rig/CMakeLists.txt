@@ -52,4 +52,3 @@ target_link_libraries(triaxcal_rig
     PUBLIC triaxcal_engine Qt6::Core Qt6::SerialPort
     PRIVATE PkgConfig::SNDFILE)
 triaxcal_warnings(triaxcal_rig)
-triaxcal_pch(triaxcal_rig PARTS Core Eigen)

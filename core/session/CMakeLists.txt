@@ -28,4 +28,3 @@ target_compile_definitions(triaxcal_session PRIVATE TRIAXCAL_VERSION="${PROJECT_
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 target_link_libraries(triaxcal_session PRIVATE PkgConfig::SODIUM)
 triaxcal_warnings(triaxcal_session)
-triaxcal_pch(triaxcal_session PARTS Core Sql Eigen)

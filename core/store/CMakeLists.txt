@@ -31,6 +31,5 @@ add_library(triaxcal::store ALIAS triaxcal_store)
 target_include_directories(triaxcal_store PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(triaxcal_store PUBLIC triaxcal_engine Qt6::Core Qt6::Sql)
 triaxcal_warnings(triaxcal_store)
-triaxcal_pch(triaxcal_store PARTS Core Sql Eigen)
 # No QObject in the store: no moc (which would also make every compile wait for the engine).
 set_target_properties(triaxcal_store PROPERTIES AUTOMOC OFF)

@@ -12,3 +12,6 @@ add_dependencies(test_cli_demo triaxcal-cli)
 # default 5 minutes per function on 2 cores under the sanitizers.
 set_tests_properties(test_cli_demo PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QTEST_FUNCTION_TIMEOUT=1500000")
+# The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
+# overlap with the short ones instead of ending alone.
+set_tests_properties(test_cli_demo PROPERTIES COST 1000)

@@ -22,3 +22,6 @@ triaxcal_add_test(NAME test_montecarlo SOURCES test_montecarlo.cpp LIBS triaxcal
 
 # records → model inputs with quality gates (METHOD.md §4, §7)
 triaxcal_add_test(NAME test_measurement SOURCES test_measurement.cpp LIBS triaxcal_engine LABELS unit)
+# The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
+# overlap with the short ones instead of ending alone.
+set_tests_properties(test_calibration PROPERTIES COST 100)

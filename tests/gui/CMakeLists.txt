@@ -43,3 +43,6 @@ target_include_directories(test_gui_planes PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 triaxcal_add_test(NAME test_gui_review SOURCES test_gui_review.cpp
     LIBS triaxcal_ui Qt6::Widgets Qt6::PdfWidgets LABELS gui TIMEOUT 900)
 target_include_directories(test_gui_review PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
+# overlap with the short ones instead of ending alone.
+set_tests_properties(test_gui_screenshots test_gui_calibration PROPERTIES COST 100)

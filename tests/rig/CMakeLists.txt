@@ -33,3 +33,6 @@ triaxcal_add_test(NAME test_simulated_rig SOURCES test_simulated_rig.cpp sim_ben
     LIBS triaxcal_rig triaxcal_session LABELS unit)
 triaxcal_add_test(NAME test_sim_calibration SOURCES test_sim_calibration.cpp sim_bench.hpp
     LIBS triaxcal_rig triaxcal_session LABELS unit)
+# The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
+# overlap with the short ones instead of ending alone.
+set_tests_properties(test_serial_emulator PROPERTIES COST 100)
