@@ -42,6 +42,8 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+find_package(muparser 2.3 REQUIRED)       # the workbench's formulas (libmuparser-dev)
+find_package(nlohmann_json 3.10 REQUIRED) # the workbench's model files (nlohmann-json3-dev)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)

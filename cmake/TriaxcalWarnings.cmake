@@ -8,6 +8,11 @@ function(triaxcal_warnings target)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
         target_compile_options(${target} PRIVATE -Wno-restrict)
     endif()
+    # Sanitizer instrumentation keeps the engine's `#pragma omp simd` loops from vectorising,
+    # which Clang reports as -Wpass-failed: that is about the build, not the code.
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND (SANITIZE OR TRIAXCAL_FUZZ))
+        target_compile_options(${target} PRIVATE -Wno-pass-failed)
+    endif()
     if(TRIAXCAL_WERROR)
         target_compile_options(${target} PRIVATE -Werror)
     endif()

@@ -8,7 +8,7 @@ TRIAXCAL_PACKAGES=(
     qt6-base-dev qt6-base-dev-tools libqt6sql6-sqlite qt6-serialport-dev qt6-charts-dev
     qt6-svg-dev qt6-pdf-dev qt6-tools-dev qt6-tools-dev-tools qt6-l10n-tools libqt6opengl6-dev
     libqcustomplot-dev libxkbcommon-dev
-    libeigen3-dev libfftw3-dev libboost-dev libsndfile1-dev libsqlite3-dev
+    libeigen3-dev libfftw3-dev libboost-dev libmuparser-dev nlohmann-json3-dev libsndfile1-dev libsqlite3-dev
     libsodium-dev
     libgtest-dev libbenchmark-dev
     clang libclang-rt-14-dev

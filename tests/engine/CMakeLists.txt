@@ -25,3 +25,6 @@ triaxcal_add_test(NAME test_measurement SOURCES test_measurement.cpp LIBS triaxc
 # The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
 # overlap with the short ones instead of ending alone.
 set_tests_properties(test_calibration PROPERTIES COST 100)
+# The uncertainty workbench's model files and formulas (FORMATS.md §7) with the published examples.
+triaxcal_add_test(NAME test_uncertainty_model SOURCES test_uncertainty_model.cpp
+    LIBS triaxcal_engine nlohmann_json::nlohmann_json LABELS unit)

@@ -83,6 +83,7 @@ struct Run {
     const BlockModelFunction* block_model;
     std::span<const std::string> output_names;
     const std::atomic<bool>* cancel;
+    std::atomic<std::size_t>* trials_done;
     bool block_stats;                              ///< adaptive: per-block estimates
     Rng head;                                      ///< the next block's stream
     std::size_t total_trials = 0;                  ///< fixed mode: the last block may be short
@@ -95,7 +96,7 @@ struct Run {
     Run(const Plan& p, const ModelFunction* f, const BlockModelFunction* g,
         std::span<const std::string> names, const McOptions& options)
         : plan(p), model(f), block_model(g), output_names(names), cancel(options.cancel),
-          block_stats(options.adaptive), head(options.seed), values(p.m) {}
+          trials_done(options.trials_done), block_stats(options.adaptive), head(options.seed), values(p.m) {}
 
     std::size_t block_count(std::size_t b) const {
         return std::min(plan.block_size, total_trials - b * plan.block_size);
@@ -257,6 +258,8 @@ Result<bool> run_blocks(Run& run, std::size_t b0, std::size_t b1) {
             std::string e;
             try { // a throwing model must not take the worker threads down with it
                 e = run_block(run, wk, b);
+                if (e.empty() && run.trials_done)
+                    run.trials_done->fetch_add(run.block_count(b), std::memory_order_relaxed);
             } catch (const std::exception& ex) {
                 e = std::string("the model threw in block ") + std::to_string(b + 1) + ": " +
                     ex.what();

@@ -34,6 +34,9 @@ struct McOptions {
     double coverage_probability = 0.95;
     bool keep_values = false;                  ///< keep every output value (sorted) in the result
     const std::atomic<bool>* cancel = nullptr; ///< checked between blocks
+    /// Progress: the trials done so far, added to after each block (another thread may read
+    /// it at any time, e.g. a progress bar's timer).
+    std::atomic<std::size_t>* trials_done = nullptr;
     /// Worker threads evaluating blocks of trials at the same time. Each block of trials draws
     /// from its own stream (the seed's generator jumped once per block), so the results are
     /// bit-identical for any thread count. With more than one thread the model is called
