@@ -10,6 +10,7 @@ add_executable(triaxcal-cli
     command_db.cpp
     command_verify.cpp
     command_certificate.cpp
+    command_uncertainty.cpp
 )
 target_link_libraries(triaxcal-cli PRIVATE triaxcal_session triaxcal_store triaxcal_rig triaxcal_engine Qt6::Core Qt6::Gui)
 target_compile_definitions(triaxcal-cli PRIVATE TRIAXCAL_VERSION="${PROJECT_VERSION}")

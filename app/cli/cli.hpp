@@ -60,5 +60,6 @@ int run_analyze(Context& context);
 int run_db(Context& context);
 int run_verify(Context& context);
 int run_certificate(Context& context);
+int run_uncertainty(Context& context);
 
 } // namespace triaxcal::cli

@@ -31,6 +31,8 @@ constexpr CommandEntry commands[] = {
      triaxcal::cli::run_analyze},
     {"certificate", "review, sign, issue and export certificates (status, prepare, sign, …)",
      triaxcal::cli::run_certificate},
+    {"uncertainty", "the uncertainty workbench: GUM and Monte Carlo over a model file",
+     triaxcal::cli::run_uncertainty},
     {"verify", "check a certificate (PDF or DCC XML) against its signature and the database",
      triaxcal::cli::run_verify},
     {"db", "database integrity check, online backup, audit trail", triaxcal::cli::run_db},

@@ -20,6 +20,7 @@ add_library(triaxcal_session STATIC
     src/lab_identity.cpp
     src/certificate_body.cpp
     src/certificate_issue.cpp
+    src/budget_defaults.cpp
 )
 add_library(triaxcal::session ALIAS triaxcal_session)
 target_include_directories(triaxcal_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -15,3 +15,6 @@ set_tests_properties(test_cli_demo PROPERTIES
 # The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
 # overlap with the short ones instead of ending alone.
 set_tests_properties(test_cli_demo PROPERTIES COST 1000)
+triaxcal_add_test(NAME test_cli_uncertainty SOURCES test_cli_uncertainty.cpp LIBS Eigen3::Eigen LABELS integration)
+target_compile_definitions(test_cli_uncertainty PRIVATE TRIAXCAL_CLI="$<TARGET_FILE:triaxcal-cli>")
+add_dependencies(test_cli_uncertainty triaxcal-cli)
