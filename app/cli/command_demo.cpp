@@ -165,8 +165,7 @@ int run_demo(Context& context) {
     hooks.message = [&context](const std::string& line) {
         context.err << "demo: " << to_qstring(line) << Qt::endl;
     };
-    QString last_stage;
-    hooks.progress = [&context, &last_stage](const session::Progress& p) {
+    hooks.progress = [&context](const session::Progress& p) {
         QString line = QStringLiteral("demo: [%1/%2] %3: %4")
                            .arg(p.done)
                            .arg(p.total)

@@ -19,7 +19,8 @@ target_link_libraries(triaxcal_bench_calibration PRIVATE benchmark::benchmark tr
 target_include_directories(triaxcal_bench_calibration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 triaxcal_warnings(triaxcal_bench_calibration)
 
-# Uncertainty engine (METHOD.md §6): Monte Carlo trials/s, summaries, RNG, GUM H.2.
+# Uncertainty engine (METHOD.md §6): Monte Carlo trials/s, summaries, RNG, GUM H.2, and the
+# workbench's formulas (FORMATS.md §7): trials/s of a five-input nonlinear model.
 if(NOT TARGET benchmark::benchmark)
     find_package(benchmark REQUIRED)
 endif()

@@ -1,7 +1,10 @@
 // Throughput of the uncertainty engine (METHOD.md §6): Monte Carlo trials per second for a
 // 5-input linear model (so the engine's own per-trial cost shows, not the model's), the cost
-// of the summaries, the random number generator, and a GUM evaluation of GUM H.2.
+// of the summaries, the random number generator, a GUM evaluation of GUM H.2, and the
+// workbench (FORMATS.md §7): trials per second of a five-input nonlinear model written as a
+// formula (muParser), against the same model compiled in C++.
 #include <triaxcal/engine/montecarlo.hpp>
+#include <triaxcal/engine/uncertainty_model.hpp>
 
 #include <algorithm>
 #include <benchmark/benchmark.h>
@@ -124,6 +127,79 @@ void BM_gum_h2(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_gum_h2)->Unit(benchmark::kMicrosecond);
+
+// The workbench's five-input nonlinear model: a transverse-sensitivity-like ratio with a cosine
+// projection, a square root and an exponential, inputs of five different distributions.
+constexpr const char* workbench_model = R"m({
+  "format": "triaxcal-model/1",
+  "outputs": {"Y": "a * cos(b) / (c + d^2) + sqrt(abs(e)) * exp(-b^2)"},
+  "inputs": {
+    "a": {"dist": "normal", "mean": 1.0, "sd": 0.01},
+    "b": {"dist": "rectangular", "low": 0.5, "high": 0.6},
+    "c": {"dist": "triangular", "low": 1.9, "high": 2.1},
+    "d": {"dist": "t", "mean": 0.3, "scale": 0.02, "dof": 8},
+    "e": {"dist": "arcsine", "mean": 4.0, "halfwidth": 0.1}
+  },
+  "coverage_probability": 0.95,
+  "mc": {"trials": 1000000, "seed": 1}
+})m";
+
+// Args: trials, threads; the whole evaluate_model (GUM, Monte Carlo, §8 comparison).
+void BM_workbench_formula(benchmark::State& state) {
+    auto model = parse_model_json(workbench_model, "bench");
+    if (!model) {
+        state.SkipWithError(model.error().message.c_str());
+        return;
+    }
+    EvaluateOptions options;
+    options.trials = static_cast<std::size_t>(state.range(0));
+    options.threads = static_cast<unsigned>(state.range(1));
+    for (auto _ : state) {
+        auto r = evaluate_model(*model, options);
+        if (!r) {
+            state.SkipWithError(r.error().message.c_str());
+            return;
+        }
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["trials/s"] = benchmark::Counter(static_cast<double>(*options.trials) *
+                                                        static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_workbench_formula)
+    ->ArgNames({"trials", "threads"})
+    ->Args({1'000'000, 1})
+    ->Args({1'000'000, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The same model in C++ through run_monte_carlo: what the formula costs over compiled code.
+void BM_workbench_compiled(benchmark::State& state) {
+    auto model = parse_model_json(workbench_model, "bench");
+    std::vector<McInput> inputs;
+    for (const ModelInputSpec& in : model->inputs)
+        inputs.push_back({in.name, in.distribution});
+    const std::vector<std::string> outputs{"Y"};
+    const ModelFunction f = [](std::span<const double> x, std::span<double> y) {
+        y[0] = x[0] * std::cos(x[1]) / (x[2] + x[3] * x[3]) +
+               std::sqrt(std::abs(x[4])) * std::exp(-x[1] * x[1]);
+    };
+    McOptions opt;
+    opt.trials = static_cast<std::size_t>(state.range(0));
+    opt.coverage_probability = 0.95;
+    for (auto _ : state) {
+        auto r = run_monte_carlo(inputs, Eigen::MatrixXd(), outputs, f, opt);
+        benchmark::DoNotOptimize(r);
+    }
+    state.counters["trials/s"] = benchmark::Counter(static_cast<double>(opt.trials) *
+                                                        static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_workbench_compiled)
+    ->ArgName("trials")
+    ->Arg(1'000'000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 } // namespace
 

@@ -413,6 +413,9 @@ private slots:
         row("reserved name",
             model_text(j("{'Y': 'sin'}"), j("{'sin': {'dist': 'normal', 'mean': 1, 'sd': 1}}")),
             "inputs.sin: 'sin' is a function or constant");
+        row("invalid input name",
+            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 1}, 'ph?': {'dist': 'normal', 'mean': 1, 'sd': 1}}")),
+            "inputs.ph?: 'ph?' is not a valid name");
         row("output named as an input", model_text(j("{'X1': 'X2'}"), normal),
             "outputs.X1: 'X1' is already the name of an input");
         row("duplicate key",
@@ -420,6 +423,9 @@ private slots:
             "inputs.X1.sd: appears twice");
         row("JSON syntax error", "{\"format\": \"triaxcal-model/1\",\n \"outputs\": {\"Y\" \"X1\"}}",
             "the model (line 2, column 21): not valid JSON");
+        row("number beyond a double",
+            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1e999, 'sd': 1}}")),
+            "the model: not valid JSON: number overflow");
         row("wrong format", j("{'format': 'triaxcal-model/2', 'outputs': {}, 'inputs': {}}"),
             "format: expected \"triaxcal-model/1\"");
         row("no outputs", model_text("{}", normal), "outputs: the model has no output");

@@ -67,6 +67,23 @@ target_link_libraries(triaxcal_fuzz_signatures
 triaxcal_warnings(triaxcal_fuzz_signatures)
 set_target_properties(triaxcal_fuzz_signatures PROPERTIES AUTOMOC OFF AUTORCC ON)
 
+# The uncertainty workbench's model reader and formulas (FORMATS.md §7): the engine's sources
+# they need, with muParser and nlohmann::json.
+add_library(triaxcal_fuzz_models STATIC
+    ${_engine}/src/uncertainty_model.cpp
+    ${_engine}/src/model_json.cpp
+    ${_engine}/src/distributions.cpp
+    ${_engine}/src/gum.cpp
+    ${_engine}/src/montecarlo.cpp
+)
+target_include_directories(triaxcal_fuzz_models PUBLIC ${_engine}/include)
+target_link_libraries(triaxcal_fuzz_models
+    PUBLIC Eigen3::Eigen
+    PRIVATE Boost::headers muparser::muparser nlohmann_json::nlohmann_json)
+target_compile_options(triaxcal_fuzz_models PRIVATE -fopenmp-simd)
+triaxcal_warnings(triaxcal_fuzz_models)
+set_target_properties(triaxcal_fuzz_models PROPERTIES AUTOMOC OFF)
+
 add_custom_target(fuzzers)
 set(_fuzz_artifacts ${CMAKE_CURRENT_BINARY_DIR}/artifacts)
 file(MAKE_DIRECTORY ${_fuzz_artifacts})
@@ -129,6 +146,9 @@ triaxcal_add_fuzzer(NAME fuzz_pdf_signature SOURCE fuzz_pdf_signature.cpp
     CORPUS ${_corpora}/pdf_signature MAX_LEN 65536 LIBS triaxcal_fuzz_signatures)
 triaxcal_add_fuzzer(NAME fuzz_dcc_identity SOURCE fuzz_dcc_identity.cpp
     CORPUS ${_corpora}/dcc_identity MAX_LEN 65536 LIBS triaxcal_fuzz_signatures)
+triaxcal_add_fuzzer(NAME fuzz_uncertainty_model SOURCE fuzz_uncertainty_model.cpp
+    CORPUS ${_corpora}/uncertainty_model MAX_LEN 4096 DICT uncertainty_model.dict
+    LIBS triaxcal_fuzz_models)
 # The TXB/1 frame parser (FORMATS.md §5), once its target exists.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_txb_frames.cpp)
     triaxcal_add_fuzzer(NAME fuzz_txb_frames SOURCE fuzz_txb_frames.cpp

@@ -15,6 +15,9 @@ triaxcal_add_test(NAME test_review SOURCES test_review.cpp certificate_lab.hpp s
 triaxcal_add_test(NAME test_certificate_issue SOURCES test_certificate_issue.cpp
     certificate_lab.hpp synthetic_run.hpp LIBS triaxcal_session LABELS integration)
 target_compile_definitions(test_certificate_issue PRIVATE ${report_tools})
+# The laboratory's budget defaults: who changes them, audited, copied by later sessions (§6).
+triaxcal_add_test(NAME test_budget_defaults SOURCES test_budget_defaults.cpp
+    LIBS triaxcal_session LABELS unit)
 # The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
 # overlap with the short ones instead of ending alone.
 set_tests_properties(test_sequencer test_evaluation test_auth test_certificate_issue PROPERTIES COST 100)

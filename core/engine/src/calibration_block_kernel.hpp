@@ -10,11 +10,11 @@
 constexpr std::size_t P = TRIAXCAL_BLOCK_PACK;
 using Pack = double __attribute__((vector_size(P * sizeof(double))));
 using PackMask = decltype(Pack{} < Pack{});
-// The same for loads and stores at any address (what _mm_loadu_pd does): one unaligned move per
-// pack. A memcpy of the whole group was split into 16-byte moves, and the wider reads of them
-// stalled on store forwarding.
-using PackU =
-    double __attribute__((vector_size(P * sizeof(double)), aligned(alignof(double)), may_alias));
+// Loads and stores at any address (what _mm_loadu_pd does) are one memcpy per pack, which both
+// GCC and Clang compile to one unaligned move. (A memcpy of the whole group was split into
+// 16-byte moves, and the wider reads of them stalled on store forwarding; a vector typedef
+// with a lowered aligned() attribute is honoured by GCC only: Clang keeps the natural
+// alignment and its UBSan reports the load as misaligned.)
 constexpr std::size_t H = W / P;
 
 struct Mask {
@@ -57,13 +57,13 @@ struct Lanes {
     static Lanes load(const double* p) {
         Lanes r;
         for (std::size_t i = 0; i < H; ++i) {
-            r.h[i] = *reinterpret_cast<const PackU*>(p + i * P);
+            std::memcpy(&r.h[i], p + i * P, sizeof(Pack));
         }
         return r;
     }
     void store(double* p) const {
         for (std::size_t i = 0; i < H; ++i) {
-            *reinterpret_cast<PackU*>(p + i * P) = h[i];
+            std::memcpy(p + i * P, &h[i], sizeof(Pack));
         }
     }
     double operator[](std::size_t l) const { return h[l / P][l % P]; }

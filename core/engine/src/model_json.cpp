@@ -329,6 +329,12 @@ ParsedModel read_model_json(std::string_view text) {
             what = what.substr(colon + 2);
         out.problems.push_back({"", -1, line, column, "not valid JSON: " + what});
         return out;
+    } catch (const json::exception& e) { // e.g. a number beyond the range of a double
+        std::string what = e.what();
+        if (const auto close = what.find("] "); close != std::string::npos)
+            what = what.substr(close + 2);
+        out.problems.push_back({"", -1, 0, 0, "not valid JSON: " + what});
+        return out;
     }
     Reader reader;
     UncertaintyModel m = reader.model(root);

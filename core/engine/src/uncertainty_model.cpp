@@ -94,9 +94,11 @@ std::optional<ModelProblem> expression_problem(const std::string& field,
     mu::Parser p;
     set_up_parser(p);
     std::vector<double> values(inputs.size(), 1.0);
-    for (std::size_t i = 0; i < inputs.size(); ++i)
-        p.DefineVar(inputs[i], &values[i]);
     try {
+        // Names muParser refuses are reported by check_model and not passed here; the try
+        // covers them all the same (an exception must never leave the engine).
+        for (std::size_t i = 0; i < inputs.size(); ++i)
+            p.DefineVar(inputs[i], &values[i]);
         p.SetExpr(std::string(expression));
         p.Eval();
         if (p.GetNumResults() != 1)
@@ -283,12 +285,14 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
             taken.emplace(name, what);
         }
     };
-    std::vector<std::string> input_names;
-    std::map<std::string, const ModelInputSpec*, std::less<>> by_name;
+    std::vector<std::string> input_names;  // all, for the correlation matrix
+    std::vector<std::string> usable_names; // valid and unique, for the formulas
     for (const ModelInputSpec& in : m.inputs) {
+        const std::size_t before = out.size();
         check_name("inputs." + in.name, in.name, "an input");
         input_names.push_back(in.name);
-        by_name.emplace(in.name, &in);
+        if (out.size() == before)
+            usable_names.push_back(in.name);
         if (auto ok = validate(in.distribution); !ok)
             add("inputs." + in.name, ok.error().message);
         else if (!std::isfinite(in.distribution.standard_uncertainty()))
@@ -303,7 +307,7 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
     for (const ModelOutput& o : m.outputs) {
         const std::string field = "outputs." + o.name;
         check_name(field, o.name, "an output");
-        if (auto p = detail::expression_problem(field, o.expression, input_names))
+        if (auto p = detail::expression_problem(field, o.expression, usable_names))
             out.push_back(std::move(*p));
     }
     // Correlations: known, distinct inputs, each pair once, |r| ≤ 1, then the matrix.

@@ -25,9 +25,9 @@ Result<bool> change_budget_defaults(store::Database& db, const store::User& user
         return current.error();
     }
     if (!may_change_budget_defaults(*current)) {
+        // "an operator", "an administrator", "an inactive metrologist"
         return make_error("the budget defaults are changed by an active metrologist; " +
-                          current->username + " is " +
-                          (current->active ? "a" : "an inactive") + " " +
+                          current->username + " is an " + (current->active ? "" : "inactive ") +
                           std::string(store::to_string(current->role)));
     }
     if (std::all_of(reason.begin(), reason.end(),
