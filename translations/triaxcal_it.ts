@@ -1219,7 +1219,7 @@
 <context>
     <name>triaxcal::ui::MainWindow</name>
     <message>
-        <location filename="../ui/src/main_window.cpp" line="+44"/>
+        <location filename="../ui/src/main_window.cpp" line="+45"/>
         <source>TriaxCal</source>
         <translation>TriaxCal</translation>
     </message>
@@ -1249,12 +1249,12 @@
         <translation>Utenti</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="+0"/>
         <source>Devices and customers</source>
         <translation>Dispositivi e clienti</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Settings</source>
         <translation>Impostazioni</translation>
     </message>
@@ -1269,7 +1269,12 @@
         <translation>Riesame</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+1"/>
+        <source>Uncertainty workbench</source>
+        <translation>Calcolo dell’incertezza</translation>
+    </message>
+    <message>
+        <location line="+27"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
@@ -1284,12 +1289,17 @@
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location line="+51"/>
+        <location line="+55"/>
         <source>The language changes when the measurement running now has ended.</source>
         <translation>La lingua cambierà al termine della misura in corso.</translation>
     </message>
     <message>
-        <location line="+40"/>
+        <location line="+5"/>
+        <source>The language changes when the workbench&apos;s evaluation has ended.</source>
+        <translation>La lingua cambierà al termine del calcolo dell’incertezza in corso.</translation>
+    </message>
+    <message>
+        <location line="+45"/>
         <source>Signed in as %1 (%2)</source>
         <translation>Accesso eseguito come %1 (%2)</translation>
     </message>
@@ -3429,6 +3439,1117 @@
         <location line="+43"/>
         <source>Password of %1 set.</source>
         <translation>Password di %1 impostata.</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::WorkbenchBudgetTab</name>
+    <message>
+        <location filename="../ui/src/workbench_budget.cpp" line="+37"/>
+        <source>Reference sensitivity S_ref</source>
+        <translation>Sensibilità del riferimento S_ref</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The reference sensor&apos;s sensitivity from its certificate (normal); the model uses ratios, so any unit.</source>
+        <translation>Sensibilità del sensore di riferimento riportata nel suo certificato (normale); il modello usa rapporti, quindi l’unità di misura è indifferente.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Reference expanded uncertainty</source>
+        <translation>Incertezza estesa del riferimento</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>U of S_ref relative to it, as its certificate states.</source>
+        <translation>U relativa di S_ref, come riportata nel suo certificato.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Reference coverage factor k</source>
+        <translation>Fattore di copertura k del riferimento</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The coverage factor of that U: u(S_ref) = U/k.</source>
+        <translation>Fattore di copertura di tale U: u(S_ref) = U/k.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>DAQ gain half-width</source>
+        <translation>Semiampiezza del guadagno del DAQ</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The DAQ&apos;s voltage ratio between its channels, rectangular ± this.</source>
+        <translation>Rapporto di tensione tra i canali del DAQ, rettangolare ± questo valore.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Tilt α half-width</source>
+        <translation>Semiampiezza dell’inclinazione α</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Each inclined plane&apos;s tilt, rectangular ± this.</source>
+        <translation>Inclinazione di ciascun piano inclinato, rettangolare ± questo valore.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Rotation ω half-width</source>
+        <translation>Semiampiezza della rotazione ω</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The sensor&apos;s rotation on the plane, rectangular ± this.</source>
+        <translation>Rotazione del sensore sul piano, rettangolare ± questo valore.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Spurious amplitude half-width</source>
+        <translation>Semiampiezza delle ampiezze spurie</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Spurious amplitudes X, Y, Z when the plane&apos;s characterisation states no uncertainty, rectangular ± this (the paper: 0.0025 m/s²).</source>
+        <translation>Ampiezze spurie X, Y, Z quando la caratterizzazione del piano non ne indica l’incertezza, rettangolare ± questo valore (nell’articolo: 0,0025 m/s²).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Spurious phase uncertainty</source>
+        <translation>Incertezza delle fasi spurie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard uncertainty of the spurious phases φx′, φy′, φz′ when the characterisation states none (normal; the paper: 2°).</source>
+        <translation>Incertezza tipo delle fasi spurie φx′, φy′, φz′ quando la caratterizzazione non la indica (normale; nell’articolo: 2°).</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Spurious phase degrees of freedom</source>
+        <translation>Gradi di libertà delle fasi spurie</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Degrees of freedom of that uncertainty (five repeats: 4).</source>
+        <translation>Gradi di libertà di tale incertezza (cinque ripetizioni: 4).</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>&lt;p&gt;The uncertainty budget every new calibration starts from (METHOD.md §6). A calibration keeps the defaults in force when it is set up: a change here applies to calibrations set up from now on, never to one already measured.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Il bilancio di incertezza da cui parte ogni nuova taratura (METHOD.md §6). Una taratura mantiene i valori predefiniti in vigore quando viene impostata: una modifica qui si applica alle tarature impostate da ora in poi, mai a una già misurata.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Only a metrologist changes the calibration budget defaults: they are shown read-only.</source>
+        <translation>Solo un metrologo può modificare i valori predefiniti del bilancio di taratura: sono mostrati in sola lettura.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Budget defaults</source>
+        <translation>Valori predefiniti del bilancio</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>THD²/2: fundamental against total RMS</source>
+        <translation>THD²/2: fondamentale rispetto al valore efficace totale</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>THD: a bound that covers nonlinearity</source>
+        <translation>THD: un limite che copre la non linearità</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Harmonic distortion:</source>
+        <translation>Distorsione armonica:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>How THD enters the budget, as a relative rectangular half-width on the outputs over a_ref: THD²/2 (the sine fits return the fundamentals), or THD itself (conservative).</source>
+        <translation>Come la THD entra nel bilancio, quale semiampiezza rettangolare relativa sulle uscite rapportate ad a_ref: THD²/2 (i fit sinusoidali restituiscono le fondamentali) oppure la THD stessa (scelta cautelativa).</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Required: why the budget changes</source>
+        <translation>Obbligatorio: perché il bilancio viene modificato</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save the &amp;defaults</source>
+        <translation>&amp;Salva i valori</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Reason for the change:</source>
+        <translation>&amp;Motivo della modifica:</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>The budget defaults cannot be read: %1</source>
+        <translation>Impossibile leggere i valori predefiniti del bilancio: %1</translation>
+    </message>
+    <message>
+        <location line="+45"/>
+        <source>Not saved: sign in as a metrologist to change the defaults.</source>
+        <translation>Non salvato: accedi come metrologo per modificare i valori predefiniti.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Not saved: %1</source>
+        <translation>Non salvato: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Saved. The new defaults apply to calibrations set up from now on; calibrations already set up keep the budget they were set up with.</source>
+        <translation>Salvato. I nuovi valori predefiniti si applicano alle tarature impostate da ora in poi; le tarature già impostate mantengono il bilancio con cui sono state impostate.</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::WorkbenchEditor</name>
+    <message>
+        <location filename="../ui/src/workbench_editor.cpp" line="+59"/>
+        <source>Optional: what the model is for</source>
+        <translation>Facoltativo: a che cosa serve il modello</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Titl&amp;e:</source>
+        <translation>&amp;Titolo:</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Y = X1 + X2 * cos(phi)</source>
+        <translation>Y = X1 + X2 * cos(phi)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&lt;b&gt;O&amp;utputs&lt;/b&gt;, one a line: &lt;tt&gt;NAME = expression&lt;/tt&gt; (muParser: + − * / ^, sqrt, exp, ln, log10, sin, cos, tan, hypot, pi, …)</source>
+        <translation>&lt;b&gt;Grandezze di &amp;uscita&lt;/b&gt;, una per riga: &lt;tt&gt;NOME = espressione&lt;/tt&gt; (muParser: + − * / ^, sqrt, exp, ln, log10, sin, cos, tan, hypot, pi, …)</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Click a problem to go to it</source>
+        <translation>Fai clic su un problema per raggiungerlo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>&amp;Adaptive (JCGM 101 §7.9)</source>
+        <translation>A&amp;dattivo (JCGM 101 §7.9)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Significant digits of u and of the interval that must be stable (adaptive), and of the GUM validation&apos;s tolerance</source>
+        <translation>Cifre significative di u e dell’intervallo che devono risultare stabili (adattivo) e della tolleranza della validazione GUM</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Adaptive: stop without converging beyond this many trials</source>
+        <translation>Adattivo: numero di prove oltre il quale arrestarsi senza convergenza</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>GUM &amp;higher-order terms (JCGM 100 §5.1.2)</source>
+        <translation>Termini GUM di &amp;ordine superiore (JCGM 100 §5.1.2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Adds the second-order terms of the Taylor series for a non-linear model (uncorrelated inputs)</source>
+        <translation>Aggiunge i termini del secondo ordine della serie di Taylor per un modello non lineare (grandezze d’ingresso non correlate)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Co&amp;verage probability:</source>
+        <translation>Pro&amp;babilità di copertura:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Monte Carlo &amp;trials:</source>
+        <translation>Prove Monte &amp;Carlo:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>See&amp;d:</source>
+        <translation>Se&amp;me:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Si&amp;gnificant digits:</source>
+        <translation>Ci&amp;fre significative:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adaptive: ma&amp;ximum trials:</source>
+        <translation>Adattivo: &amp;numero massimo di prove:</translation>
+    </message>
+    <message>
+        <location line="+102"/>
+        <source>line %1 has no &apos;=&apos;: write each output as NAME = expression</source>
+        <translation>la riga %1 non contiene &apos;=&apos;: scrivi ogni grandezza di uscita come NOME = espressione</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>type the seed as a whole number, e.g. 1</source>
+        <translation>digita il seme come numero intero, per es. 1</translation>
+    </message>
+    <message>
+        <location line="+70"/>
+        <source>No problems: the model can run.</source>
+        <translation>Nessun problema: il modello può essere eseguito.</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::WorkbenchInputs</name>
+    <message>
+        <location filename="../ui/src/workbench_inputs.cpp" line="+87"/>
+        <source>Name</source>
+        <translation>Nome</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Distribution</source>
+        <translation>Distribuzione</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Parameters</source>
+        <translation>Parametri</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>dof (empty: ∞)</source>
+        <translation>g.d.l. (vuoto: ∞)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Expectation</source>
+        <translation>Valore atteso</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Standard uncertainty</source>
+        <translation>Incertezza tipo</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Degrees of freedom of the input&apos;s standard uncertainty for the GUM framework; leave empty for ∞ (known exactly).</source>
+        <translation>Gradi di libertà dell’incertezza tipo della grandezza d’ingresso per il metodo GUM; lascia vuoto per ∞ (nota esattamente).</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add &amp;input</source>
+        <translation>Aggiungi grandezza d’&amp;ingresso</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add &amp;missing inputs</source>
+        <translation>Aggiungi &amp;grandezze mancanti</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Adds the names the expressions use that are not inputs yet</source>
+        <translation>Aggiunge i nomi usati nelle espressioni che non sono ancora grandezze d’ingresso</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Remove i&amp;nput</source>
+        <translation>&amp;Rimuovi grandezza d’ingresso</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Input</source>
+        <translation>Grandezza d’ingresso</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Correlation coefficient r</source>
+        <translation>Coefficiente di correlazione r</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Add corre&amp;lation</source>
+        <translation>Aggiungi correla&amp;zione</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Remove correlation</source>
+        <translation>Rimuovi correlazione</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&lt;b&gt;Inputs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Grandezze d’ingresso&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;Correlations&lt;/b&gt; (between normal inputs for Monte Carlo)</source>
+        <translation>&lt;b&gt;Correlazioni&lt;/b&gt; (tra grandezze d’ingresso normali, per il metodo Monte Carlo)</translation>
+    </message>
+    <message>
+        <location line="+179"/>
+        <source>Type a number for each parameter.</source>
+        <translation>Digita un numero per ogni parametro.</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>&apos;%1&apos; is not a number: type the %2 as a number (e.g. 0.5 or 1e-3)</source>
+        <translation>&apos;%1&apos; non è un numero: il parametro %2 va digitato come numero (per es. 0.5 o 1e-3)</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>&apos;%1&apos; is not a number: type the degrees of freedom, or leave the cell empty for ∞</source>
+        <translation>&apos;%1&apos; non è un numero: digita i gradi di libertà, oppure lascia vuota la cella per ∞</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>&apos;%1&apos; is not a number: type r between −1 and 1</source>
+        <translation>&apos;%1&apos; non è un numero: digita r tra −1 e 1</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/workbench_distributions.cpp" line="+86"/>
+        <source>mean</source>
+        <translation>media</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>sd</source>
+        <translation>scarto tipo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>low</source>
+        <translation>limite inf.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>high</source>
+        <translation>limite sup.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>β</source>
+        <translation>β</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>half-width</source>
+        <translation>semiampiezza</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>d</source>
+        <translation>d</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>scale</source>
+        <translation>scala</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>ν</source>
+        <translation>ν</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>shape</source>
+        <translation>forma</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>value</source>
+        <translation>valore</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Known exactly: a value without uncertainty</source>
+        <translation>Nota esattamente: un valore privo di incertezza</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gaussian: mean and standard deviation (JCGM 101 §6.4.7)</source>
+        <translation>Gaussiana: media e scarto tipo (JCGM 101 §6.4.7)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Uniform between its limits (JCGM 101 §6.4.2)</source>
+        <translation>Uniforme (rettangolare) tra i suoi limiti (JCGM 101 §6.4.2)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Trapezoid between its limits, β the ratio of its top to its base (JCGM 101 §6.4.4)</source>
+        <translation>Trapezoidale tra i suoi limiti, β il rapporto tra base minore e base maggiore (JCGM 101 §6.4.4)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Rectangular whose half-width is itself known within ±d (JCGM 101 §6.4.3)</source>
+        <translation>Rettangolare con semiampiezza nota a sua volta entro ±d (JCGM 101 §6.4.3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Symmetric triangle between its limits (JCGM 101 §6.4.5)</source>
+        <translation>Triangolare simmetrica tra i suoi limiti (JCGM 101 §6.4.5)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>U-shaped, e.g. a sinusoidal quantity (JCGM 101 §6.4.6)</source>
+        <translation>Ad arcoseno (a U), per es. una grandezza sinusoidale (JCGM 101 §6.4.6)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Scaled and shifted t: a mean of repeated readings (JCGM 101 §6.4.9)</source>
+        <translation>t di Student scalata e traslata: media di letture ripetute (JCGM 101 §6.4.9)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Exponential of the given mean (JCGM 101 §6.4.10)</source>
+        <translation>Esponenziale di media assegnata (JCGM 101 §6.4.10)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Gamma of the given shape and scale (JCGM 101 §6.4.11)</source>
+        <translation>Gamma di forma e scala assegnate (JCGM 101 §6.4.11)</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::WorkbenchPage</name>
+    <message>
+        <location filename="../ui/src/workbench_page.cpp" line="+69"/>
+        <source>&lt;h2&gt;Uncertainty workbench&lt;/h2&gt;</source>
+        <translation>&lt;h2&gt;Calcolo dell’incertezza&lt;/h2&gt;</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Open model…</source>
+        <translation>&amp;Apri modello…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Save model…</source>
+        <translation>&amp;Salva modello…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export &amp;PDF…</source>
+        <translation>Esporta &amp;PDF…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Run</source>
+        <translation>&amp;Esegui</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM framework and Monte Carlo on the model shown</source>
+        <translation>Metodo GUM e metodo Monte Carlo applicati al modello visualizzato</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Cancel</source>
+        <translation>Annu&amp;lla</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Model</source>
+        <translation>Modello</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Results</source>
+        <translation>Risultati</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Calibration budget</source>
+        <translation>Bilancio di taratura</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>An example model is loaded: edit it, open a model file, or run it.</source>
+        <translation>È caricato un modello di esempio: modificalo, apri un file di modello oppure eseguilo.</translation>
+    </message>
+    <message>
+        <location line="+36"/>
+        <source>The last run&apos;s model and results as a PDF report</source>
+        <translation>Modello e risultati dell’ultima esecuzione in un rapporto PDF</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Run the model first: the report shows its results</source>
+        <translation>Esegui prima il modello: il rapporto ne riporta i risultati</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+16"/>
+        <source>The model has %n problem(s), listed under the outputs: correct them and run again.</source>
+        <translation>
+            <numerusform>Il modello ha %n problema, elencato sotto le grandezze di uscita: correggilo ed esegui di nuovo.</numerusform>
+            <numerusform>Il modello ha %n problemi, elencati sotto le grandezze di uscita: correggili ed esegui di nuovo.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+27"/>
+        <source>Evaluating: the GUM framework, then %1.</source>
+        <translation>Calcolo in corso: metodo GUM, poi %1.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Monte Carlo until its results are stable</source>
+        <translation>metodo Monte Carlo fino alla stabilizzazione dei risultati</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 Monte Carlo trials</source>
+        <translation>%L1 prove Monte Carlo</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cancelling…</source>
+        <translation>Annullamento…</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%L1 trials (adaptive, at most %L2)</source>
+        <translation>%L1 prove (adattivo, al massimo %L2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 of %L2 trials</source>
+        <translation>%L1 di %L2 prove</translation>
+    </message>
+    <message>
+        <location line="+19"/>
+        <source>Evaluated in %1 s.</source>
+        <translation>Calcolo eseguito in %1 s.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Cancelled after %L1 trials. %2</source>
+        <translation>Annullato dopo %L1 prove. %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The results shown are those of the run before.</source>
+        <translation>I risultati mostrati sono quelli dell’esecuzione precedente.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The model could not be evaluated: %1</source>
+        <translation>Impossibile valutare il modello: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+10"/>
+        <source>%1 not saved: the model has %n problem(s), listed under the outputs; correct them first (a model file with them could not be opened again).</source>
+        <translation>
+            <numerusform>%1 non salvato: il modello ha %n problema, elencato sotto le grandezze di uscita; correggilo prima (un file di modello che lo contenesse non potrebbe essere riaperto).</numerusform>
+            <numerusform>%1 non salvato: il modello ha %n problemi, elencati sotto le grandezze di uscita; correggili prima (un file di modello che li contenesse non potrebbe essere riaperto).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>%1 not saved: %2. Choose another folder or name.</source>
+        <translation>%1 non salvato: %2. Scegli un’altra cartella o un altro nome.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Saved the model as %1.</source>
+        <translation>Modello salvato come %1.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>%1 cannot be opened: %2.</source>
+        <translation>Impossibile aprire %1: %2.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1 cannot be opened: it has %L2 bytes, far more than a model file; choose the *.model.json file.</source>
+        <translation>Impossibile aprire %1: occupa %L2 byte, molti più di un file di modello; scegli il file *.model.json.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>The model was not opened: %1</source>
+        <translation>Il modello non è stato aperto: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Opened %1.</source>
+        <translation>%1 aperto.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Uncertainty evaluation</source>
+        <translation>Valutazione dell’incertezza</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Writing %1…</source>
+        <translation>Scrittura di %1…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Exported the report as %1.</source>
+        <translation>Rapporto esportato come %1.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The report was not exported: %1</source>
+        <translation>Il rapporto non è stato esportato: %1</translation>
+    </message>
+    <message>
+        <location line="+22"/>
+        <source>Open a model</source>
+        <translation>Apri un modello</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uncertainty models (*.model.json);;JSON files (*.json);;All files (*)</source>
+        <translation>Modelli di incertezza (*.model.json);;File JSON (*.json);;Tutti i file (*)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Save the model</source>
+        <translation>Salva il modello</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uncertainty models (*.model.json)</source>
+        <translation>Modelli di incertezza (*.model.json)</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Export the report</source>
+        <translation>Esporta il rapporto</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PDF document (*.pdf)</source>
+        <translation>Documento PDF (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::WorkbenchResults</name>
+    <message>
+        <location filename="../ui/src/workbench_results.cpp" line="+96"/>
+        <source>Probability density</source>
+        <translation>Densità di probabilità</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>Monte Carlo, %L1 trials</source>
+        <translation>Monte Carlo, %L1 prove</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>GUM framework: t, ν_eff = %1</source>
+        <translation>Metodo GUM: t, ν_eff = %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>GUM framework: normal</source>
+        <translation>Metodo GUM: normale</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>GUM interval</source>
+        <translation>Intervallo GUM</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Monte Carlo interval</source>
+        <translation>Intervallo Monte Carlo</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Monte Carlo shortest interval</source>
+        <translation>Intervallo Monte Carlo più breve</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>The model was changed after this run: the results are of the model as it was run. Run again to update them.</source>
+        <translation>Il modello è stato modificato dopo questa esecuzione: i risultati si riferiscono al modello com’era quando è stato eseguito. Eseguilo di nuovo per aggiornarli.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>&lt;b&gt;GUM framework&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Metodo GUM&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;Monte Carlo&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Metodo Monte Carlo&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Estimate / mean:</source>
+        <translation>Stima / media:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard uncertainty u:</source>
+        <translation>Incertezza tipo u:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Effective degrees of freedom ν_eff:</source>
+        <translation>Gradi di libertà effettivi ν_eff:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coverage factor k:</source>
+        <translation>Fattore di copertura k:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Expanded uncertainty U:</source>
+        <translation>Incertezza estesa U:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trials:</source>
+        <translation>Prove:</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Probabilistically symmetric (JCGM 101 §7.7)</source>
+        <translation>Probabilisticamente simmetrico (JCGM 101 §7.7)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+74"/>
+        <location line="+13"/>
+        <location line="+70"/>
+        <source>Input</source>
+        <translation>Grandezza d’ingresso</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+0"/>
+        <source>Value</source>
+        <translation>Valore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+1"/>
+        <source>u</source>
+        <translation>u</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+0"/>
+        <source>Sensitivity coefficient c</source>
+        <translation>Coefficiente di sensibilità c</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+1"/>
+        <source>Contribution c·u</source>
+        <translation>Contributo c·u</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+0"/>
+        <source>Share (%)</source>
+        <translation>Quota (%)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&lt;b&gt;Budget&lt;/b&gt; (GUM framework)</source>
+        <translation>&lt;b&gt;Bilancio di incertezza&lt;/b&gt; (metodo GUM)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&lt;b&gt;Correlations of the outputs&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Correlazioni delle grandezze di uscita&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="-36"/>
+        <source>GUM framework</source>
+        <translation>Metodo GUM</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <location filename="../ui/src/workbench_pdf.cpp" line="+0"/>
+        <source>Monte Carlo</source>
+        <translation>Metodo Monte Carlo</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Run the model to see its results.</source>
+        <translation>Esegui il modello per vederne i risultati.</translation>
+    </message>
+    <message>
+        <location line="+46"/>
+        <source>&lt;b&gt;Results&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Risultati&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&lt;b&gt;Results: %1&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Risultati: %1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source> — %L1 trials, seed %2</source>
+        <translation> — %L1 prove, seme %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The adaptive run did not stabilise within %L1 trials: raise the limit or ask for fewer digits.</source>
+        <translation>L’esecuzione adattiva non si è stabilizzata entro %L1 prove: aumenta il limite o richiedi meno cifre significative.</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>%1 % coverage interval (symmetric):</source>
+        <translation>Intervallo di copertura al %1 % (simmetrico):</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Shortest %1 % interval:</source>
+        <translation>Intervallo più breve al %1 %:</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>%L1</source>
+        <translation>%L1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>PASS</source>
+        <translation>ESITO POSITIVO</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>FAIL</source>
+        <translation>ESITO NEGATIVO</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM validated by Monte Carlo (JCGM 101 §8)</source>
+        <translation>GUM validato dal metodo Monte Carlo (JCGM 101 §8)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM not validated by Monte Carlo (JCGM 101 §8)</source>
+        <translation>GUM non validato dal metodo Monte Carlo (JCGM 101 §8)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>δ = %1, d_low = %2, d_high = %3 (u to %4 significant digits)</source>
+        <translation>δ = %1, d_low = %2, d_high = %3 (u a %4 cifre significative)</translation>
+    </message>
+    <message>
+        <location filename="../ui/src/workbench_pdf.cpp" line="-68"/>
+        <source>Model</source>
+        <translation>Modello</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Outputs</source>
+        <translation>Grandezze di uscita</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Output</source>
+        <translation>Grandezza di uscita</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Expression</source>
+        <translation>Espressione</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Inputs</source>
+        <translation>Grandezze d’ingresso</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Distribution</source>
+        <translation>Distribuzione</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Parameters</source>
+        <translation>Parametri</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Degrees of freedom</source>
+        <translation>Gradi di libertà</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Expectation</source>
+        <translation>Valore atteso</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Standard uncertainty</source>
+        <translation>Incertezza tipo</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Correlations</source>
+        <translation>Correlazioni</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>None: the inputs are independent.</source>
+        <translation>Nessuna: le grandezze d’ingresso sono indipendenti.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>r</source>
+        <translation>r</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>adaptive (JCGM 101 §7.9) to %1 significant digits, at most %L2 trials</source>
+        <translation>adattivo (JCGM 101 §7.9) a %1 cifre significative, al massimo %L2 prove</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%L1 trials</source>
+        <translation>%L1 prove</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Coverage probability: %1. Monte Carlo: %2, seed %3. GUM framework: %4.</source>
+        <translation>Probabilità di copertura: %1. Metodo Monte Carlo: %2, seme %3. Metodo GUM: %4.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>with the higher-order terms (JCGM 100 §5.1.2)</source>
+        <translation>con i termini di ordine superiore (JCGM 100 §5.1.2)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>first order</source>
+        <translation>al primo ordine</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Output %1</source>
+        <translation>Grandezza di uscita %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Estimate / mean</source>
+        <translation>Stima / media</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Standard uncertainty u</source>
+        <translation>Incertezza tipo u</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1 % coverage interval</source>
+        <translation>Intervallo di copertura al %1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 (probabilistically symmetric)</source>
+        <translation>%1 (probabilisticamente simmetrico)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Shortest %1 % interval</source>
+        <translation>Intervallo più breve al %1 %</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Effective degrees of freedom</source>
+        <translation>Gradi di libertà effettivi</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Coverage factor k</source>
+        <translation>Fattore di copertura k</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Expanded uncertainty U</source>
+        <translation>Incertezza estesa U</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Trials</source>
+        <translation>Prove</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>PASS: GUM validated by Monte Carlo (JCGM 101 §8).</source>
+        <translation>ESITO POSITIVO: GUM validato dal metodo Monte Carlo (JCGM 101 §8).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>FAIL: GUM not validated by Monte Carlo (JCGM 101 §8).</source>
+        <translation>ESITO NEGATIVO: GUM non validato dal metodo Monte Carlo (JCGM 101 §8).</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>δ = %1, d_low = %2, d_high = %3.</source>
+        <translation>δ = %1, d_low = %2, d_high = %3.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>Budget (GUM framework):</source>
+        <translation>Bilancio di incertezza (metodo GUM):</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>Uncertainty evaluation</source>
+        <translation>Valutazione dell’incertezza</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Uncertainty evaluation: %1</source>
+        <translation>Valutazione dell’incertezza: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>TriaxCal uncertainty workbench, %1. The GUM framework (JCGM 100:2008) and Monte Carlo (JCGM 101:2008) on the same model, compared as JCGM 101 §8 says.</source>
+        <translation>TriaxCal, calcolo dell’incertezza, %1. Metodo GUM (JCGM 100:2008) e metodo Monte Carlo (JCGM 101:2008) applicati allo stesso modello e confrontati come indicato in JCGM 101 §8.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Results</source>
+        <translation>Risultati</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%L1 Monte Carlo trials, seed %2.</source>
+        <translation>%L1 prove Monte Carlo, seme %2.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The adaptive run did not stabilise within its limit.</source>
+        <translation>L’esecuzione adattiva non si è stabilizzata entro il limite impostato.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Correlations of the outputs</source>
+        <translation>Correlazioni delle grandezze di uscita</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>GUM framework:</source>
+        <translation>Metodo GUM:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Monte Carlo:</source>
+        <translation>Metodo Monte Carlo:</translation>
     </message>
 </context>
 </TS>

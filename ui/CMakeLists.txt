@@ -1,6 +1,6 @@
 # triaxcal_ui: the desktop application's screens as a static library (STYLE.md): the guided
-# calibration, plots, review, records and settings. The executable (app/gui) is a main.cpp over
-# it; tests/gui drives it offscreen.
+# calibration, plots, review, records, the uncertainty workbench and settings. The executable
+# (app/gui) is a main.cpp over it; tests/gui drives it offscreen.
 
 add_library(triaxcal_ui STATIC
     # Shell: context, window, navigation
@@ -42,6 +42,14 @@ add_library(triaxcal_ui STATIC
     # Records: reference sensors, devices and customers
     src/references_page.cpp
     src/devices_page.cpp
+    # The uncertainty workbench (issue 7): models, their evaluation, the budget defaults
+    src/workbench_page.cpp
+    src/workbench_editor.cpp
+    src/workbench_inputs.cpp
+    src/workbench_distributions.cpp
+    src/workbench_results.cpp
+    src/workbench_pdf.cpp
+    src/workbench_budget.cpp
 )
 add_library(triaxcal::ui ALIAS triaxcal_ui)
 target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

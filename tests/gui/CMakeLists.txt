@@ -43,6 +43,16 @@ target_include_directories(test_gui_planes PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 triaxcal_add_test(NAME test_gui_review SOURCES test_gui_review.cpp
     LIBS triaxcal_ui Qt6::Widgets Qt6::PdfWidgets LABELS gui TIMEOUT 900)
 target_include_directories(test_gui_review PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The uncertainty workbench (issue 7): the model editor, runs with progress and Cancel, the
+# JCGM 101 §9.2.3 example, model files, the PDF report (read back with pdftotext); and its
+# calibration budget defaults tab.
+triaxcal_add_test(NAME test_gui_workbench SOURCES test_gui_workbench.cpp
+    LIBS triaxcal_ui Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 LABELS gui TIMEOUT 1200)
+target_include_directories(test_gui_workbench PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+target_compile_definitions(test_gui_workbench PRIVATE TRIAXCAL_PDFTOTEXT="${PDFTOTEXT}")
+triaxcal_add_test(NAME test_gui_workbench_budget SOURCES test_gui_workbench_budget.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS gui)
+target_include_directories(test_gui_workbench_budget PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 # The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
 # overlap with the short ones instead of ending alone.
 set_tests_properties(test_gui_screenshots test_gui_calibration PROPERTIES COST 100)

@@ -2,7 +2,8 @@
 // test suite (CTest runs this program through xvfb-run with the xcb platform): sign-in, home,
 // the calibration wizard's setup and its sweep (a mounting prompt, progress and the live plots
 // fed with recorded points), the results (sensitivities, matrix, budget), reference sensors,
-// devices, users and settings, and the review of the demo calibration (its certificate draft in
+// devices, users and settings, the uncertainty workbench (its example model and its results,
+// and the calibration budget defaults), and the review of the demo calibration (its certificate draft in
 // the PDF view, signed by its operator, awaiting a metrologist's review). Italian ones end in _it.
 // They are written to TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
 // scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
@@ -13,6 +14,7 @@
 #include "results_page.hpp"
 #include "review_certificate.hpp"
 #include "review_page.hpp"
+#include "workbench_page.hpp"
 
 #include <triaxcal/session/auth.hpp>
 #include <triaxcal/session/demo.hpp>
@@ -36,6 +38,7 @@
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSet>
+#include <QSpinBox>
 #include <QStackedWidget>
 #include <QTabWidget>
 #include <QToolButton>
@@ -267,6 +270,24 @@ private slots:
         shoot(window, QStringLiteral("users"));
         window.show_screen(ui::MainWindow::Screen::settings);
         shoot(window, QStringLiteral("settings"));
+
+        // The uncertainty workbench: the example model it starts with, evaluated.
+        auto* workbench = window.findChild<ui::WorkbenchPage*>();
+        auto* trials = window.findChild<QSpinBox*>(QStringLiteral("mcTrials"));
+        QVERIFY(workbench && trials);
+        window.show_screen(ui::MainWindow::Screen::workbench);
+        trials->setValue(200'000);
+        workbench->run();
+        QTRY_VERIFY_WITH_TIMEOUT(!workbench->running(), 300000);
+        auto* workbench_error = window.findChild<QLabel*>(QStringLiteral("workbenchError"));
+        QVERIFY2(workbench_error && !workbench_error->isVisible(),
+                 qPrintable(workbench_error->text()));
+        shoot(window, QStringLiteral("workbench")); // the results, shown once evaluated
+        workbench->show_tab(ui::WorkbenchPage::ModelTab);
+        shoot(window, QStringLiteral("workbench_model"));
+        workbench->show_tab(ui::WorkbenchPage::BudgetTab);
+        shoot(window, QStringLiteral("workbench_budget"));
+        workbench->show_tab(ui::WorkbenchPage::ModelTab);
 
         // The review: the demo calibration's draft (prepared by the administrator), signed by the
         // demo operator, shown to the demo metrologist who reviews it next.

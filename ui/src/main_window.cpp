@@ -11,6 +11,7 @@
 #include "settings_page.hpp"
 #include "sign_in_page.hpp"
 #include "users_page.hpp"
+#include "workbench_page.hpp"
 
 #include <triaxcal/store/users.hpp>
 #include <triaxcal/ui/language.hpp>
@@ -55,14 +56,15 @@ void MainWindow::build() {
     navigation_ = new QListWidget(application);
     navigation_->setObjectName(QStringLiteral("navigation"));
     navigation_->addItems({tr("Home"), tr("Calibrate"), tr("Results"), tr("Review"),
-                           tr("Reference sensors"), tr("Planes"), tr("Devices and customers"),
-                           tr("Users"), tr("Settings")});
+                           tr("Uncertainty workbench"), tr("Reference sensors"), tr("Planes"),
+                           tr("Devices and customers"), tr("Users"), tr("Settings")});
     navigation_->setMaximumWidth(navigation_->sizeHintForColumn(0) + 32);
     screens_ = new QStackedWidget(application);
     home_ = new HomePage(context_, screens_);
     calibrate_ = new CalibratePage(context_, screens_);
     results_ = new ResultsPage(context_, screens_);
     review_ = new ReviewPage(context_, screens_);
+    workbench_ = new WorkbenchPage(context_, screens_);
     planes_ = new PlanesPage(context_, screens_);
     auto* users = new UsersPage(context_);
     auto* settings = new SettingsPage(context_);
@@ -70,6 +72,7 @@ void MainWindow::build() {
     screens_->addWidget(calibrate_);
     screens_->addWidget(results_);
     screens_->addWidget(review_);
+    screens_->addWidget(workbench_);
     screens_->addWidget(new ReferencesPage(context_));
     screens_->addWidget(planes_);
     screens_->addWidget(new DevicesPage(context_));
@@ -94,6 +97,8 @@ void MainWindow::build() {
             review_->refresh();
         } else if (row == static_cast<int>(Screen::planes)) {
             planes_->refresh();
+        } else if (row == static_cast<int>(Screen::workbench)) {
+            workbench_->refresh();
         }
     });
     connect(sign_in, &SignInPage::signedIn, this, &MainWindow::signed_in);
@@ -124,6 +129,8 @@ void MainWindow::build() {
             QTimer::singleShot(0, this, &MainWindow::apply_pending_language);
         });
     }
+    connect(workbench_, &WorkbenchPage::runFinished, this,
+            [this] { QTimer::singleShot(0, this, &MainWindow::apply_pending_language); });
 }
 
 void MainWindow::apply_pending_language() {
@@ -136,6 +143,11 @@ void MainWindow::apply_pending_language() {
             tr("The language changes when the measurement running now has ended."));
         return;
     }
+    if (workbench_->running()) {
+        statusBar()->showMessage(
+            tr("The language changes when the workbench's evaluation has ended."));
+        return;
+    }
     const QString code = pending_language_;
     pending_language_.clear();
     if (code == language_in_use()) {
@@ -144,7 +156,12 @@ void MainWindow::apply_pending_language() {
     use_language(code);
     const int outer = outer_->currentIndex();
     const int screen = navigation_->currentRow();
+    // The workbench's model lives only on its screen: it is shown again in the new one.
+    const std::optional<engine::UncertaintyModel> model = workbench_->model_to_keep();
     build();
+    if (model) {
+        workbench_->show_model(*model);
+    }
     outer_->setCurrentIndex(outer);
     if (outer == application_index) {
         show_signed_in_status();

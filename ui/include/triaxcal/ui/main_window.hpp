@@ -1,8 +1,9 @@
 // The application window: sign-in (or the first start's laboratory setup) first, then a
-// navigation list on the left (Home, Calibrate, Results, Review, Reference sensors, Planes,
-// Devices and customers, Users, Settings) over the screens. A language chosen in Settings applies at once:
-// the window builds its screens again in it (after a running measurement has ended). Screens talk
-// to each other only through this window's connections and the shared AppContext.
+// navigation list on the left (Home, Calibrate, Results, Review, Uncertainty workbench,
+// Reference sensors, Planes, Devices and customers, Users, Settings) over the screens. A
+// language chosen in Settings applies at once: the window builds its screens again in it (after
+// a running measurement or workbench evaluation has ended; the workbench's model is kept).
+// Screens talk to each other only through this window's connections and the shared AppContext.
 #pragma once
 
 #include <triaxcal/ui/app_context.hpp>
@@ -19,6 +20,7 @@ class HomePage;
 class PlanesPage;
 class ResultsPage;
 class ReviewPage;
+class WorkbenchPage;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -32,6 +34,7 @@ public:
         calibrate,
         results,
         review,
+        workbench,
         references,
         planes,
         devices,
@@ -66,6 +69,7 @@ private:
     CalibratePage* calibrate_ = nullptr;
     ResultsPage* results_ = nullptr;
     ReviewPage* review_ = nullptr;
+    WorkbenchPage* workbench_ = nullptr;
     PlanesPage* planes_ = nullptr;
     QString pending_language_;
 };
