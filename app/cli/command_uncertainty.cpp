@@ -50,8 +50,7 @@ int run_uncertainty(Context& context) {
     parser.addOption({QStringLiteral("seed"),
                       QStringLiteral("The Monte Carlo's seed, instead of the file's."),
                       QStringLiteral("N")});
-    parser.addOption({QStringLiteral("out"),
-                      QStringLiteral("Also write the result JSON to FILE."),
+    parser.addOption({QStringLiteral("out"), QStringLiteral("Also write the result JSON to FILE."),
                       QStringLiteral("FILE")});
     if (auto code = parse_command_line(context, parser)) {
         return *code;
@@ -78,9 +77,9 @@ int run_uncertainty(Context& context) {
                         .arg(files.front(), file.errorString()));
     }
     const QByteArray text = file.readAll();
-    auto model = engine::parse_model_json(std::string_view(text.constData(),
-                                                           static_cast<std::size_t>(text.size())),
-                                          files.front().toStdString());
+    auto model = engine::parse_model_json(
+        std::string_view(text.constData(), static_cast<std::size_t>(text.size())),
+        files.front().toStdString());
     if (!model) {
         return fail(context, exit_bad_input, to_qstring(model.error().message));
     }
@@ -96,9 +95,9 @@ int run_uncertainty(Context& context) {
     }
     auto result = engine::evaluate_model(*model, options);
     if (!result) {
-        return fail(context, exit_work_failed,
-                    QStringLiteral("%1: %2").arg(files.front(),
-                                                 to_qstring(result.error().message)));
+        return fail(
+            context, exit_work_failed,
+            QStringLiteral("%1: %2").arg(files.front(), to_qstring(result.error().message)));
     }
     const std::string json = engine::model_result_to_json(*model, *result);
     if (parser.isSet(QStringLiteral("out"))) {

@@ -23,14 +23,24 @@ QString data(const char* name) {
 }
 
 double at(const QJsonObject& o, const char* output, const char* part, const char* key) {
-    return o.value(QLatin1String(output)).toObject().value(QLatin1String(part)).toObject()
-        .value(QLatin1String(key)).toDouble(std::nan(""));
+    return o.value(QLatin1String(output))
+        .toObject()
+        .value(QLatin1String(part))
+        .toObject()
+        .value(QLatin1String(key))
+        .toDouble(std::nan(""));
 }
 
 double interval(const QJsonObject& o, const char* output, const char* part, const char* key,
                 int end) {
-    return o.value(QLatin1String(output)).toObject().value(QLatin1String(part)).toObject()
-        .value(QLatin1String(key)).toArray().at(end).toDouble(std::nan(""));
+    return o.value(QLatin1String(output))
+        .toObject()
+        .value(QLatin1String(part))
+        .toObject()
+        .value(QLatin1String(key))
+        .toArray()
+        .at(end)
+        .toDouble(std::nan(""));
 }
 
 } // namespace
@@ -72,8 +82,12 @@ private slots:
             QCOMPARE(at(o, p.name, "mc", "seed"), 5.0);
         }
         const QJsonObject r = o.value(QLatin1String("R")).toObject();
-        TC_COMPARE_ABS(r.value(QLatin1String("gum")).toObject().value(QLatin1String("correlations"))
-                           .toObject().value(QLatin1String("X")).toDouble(),
+        TC_COMPARE_ABS(r.value(QLatin1String("gum"))
+                           .toObject()
+                           .value(QLatin1String("correlations"))
+                           .toObject()
+                           .value(QLatin1String("X"))
+                           .toDouble(),
                        -0.591, 0.0005);
         const QJsonArray budget = r.value(QLatin1String("budget")).toArray();
         QCOMPARE(budget.size(), 3);
@@ -85,8 +99,8 @@ private slots:
     // JCGM 101 §9.2.3 from its file (10⁶ trials, seed 1): GUM 0.00, u = 2.00, ±3.92;
     // Monte Carlo u = 2.00, ±3.88.
     void jcgm101_rectangular() {
-        const Run run = run_cli({QStringLiteral("uncertainty"),
-                                 data("jcgm101_9_2_additive_rectangular.model.json")});
+        const Run run = run_cli(
+            {QStringLiteral("uncertainty"), data("jcgm101_9_2_additive_rectangular.model.json")});
         QCOMPARE(run.exit_code, 0);
         const QJsonObject o = parse_json(run);
         TC_COMPARE_ABS(at(o, "Y", "gum", "u"), 2.00, 0.005);
@@ -95,8 +109,12 @@ private slots:
         TC_COMPARE_ABS(interval(o, "Y", "mc", "interval_symmetric", 0), -3.88, 0.01);
         TC_COMPARE_ABS(interval(o, "Y", "mc", "interval_symmetric", 1), 3.88, 0.01);
         QCOMPARE(at(o, "Y", "mc", "trials"), 1e6);
-        QVERIFY(o.value(QLatin1String("Y")).toObject().value(QLatin1String("gum"))
-                    .toObject().value(QLatin1String("nu_eff")).isNull()); // ∞
+        QVERIFY(o.value(QLatin1String("Y"))
+                    .toObject()
+                    .value(QLatin1String("gum"))
+                    .toObject()
+                    .value(QLatin1String("nu_eff"))
+                    .isNull()); // ∞
     }
 
     // The same seed gives the same result; another seed another Monte Carlo; --out writes
@@ -108,9 +126,9 @@ private slots:
                                QStringLiteral("50000"), QStringLiteral("--out"), out});
         const Run b = run_cli({QStringLiteral("--json"), QStringLiteral("uncertainty"), model,
                                QStringLiteral("--trials"), QStringLiteral("50000")});
-        const Run c = run_cli({QStringLiteral("uncertainty"), model, QStringLiteral("--trials"),
-                               QStringLiteral("50000"), QStringLiteral("--seed"),
-                               QStringLiteral("2")});
+        const Run c =
+            run_cli({QStringLiteral("uncertainty"), model, QStringLiteral("--trials"),
+                     QStringLiteral("50000"), QStringLiteral("--seed"), QStringLiteral("2")});
         QCOMPARE(a.exit_code, 0);
         QCOMPARE(a.out, b.out);
         QVERIFY(at(parse_json(a), "Y", "mc", "u") != at(parse_json(c), "Y", "mc", "u"));
@@ -120,7 +138,7 @@ private slots:
     }
 
     void errors_data() {
-        QTest::addColumn<QString>("file");   // written to the temporary folder, or a path
+        QTest::addColumn<QString>("file");    // written to the temporary folder, or a path
         QTest::addColumn<QByteArray>("text"); // empty: use `file` as it is
         QTest::addColumn<QStringList>("extra");
         QTest::addColumn<int>("code");
@@ -131,15 +149,17 @@ private slots:
             return QByteArray(R"({"format": "triaxcal-model/1", "outputs": )") + outputs +
                    R"(, "inputs": )" + inputs + "}";
         };
-        QTest::newRow("missing file") << "/nonexistent/m.model.json" << QByteArray() << QStringList{}
-                                      << 2 << "/nonexistent/m.model.json: cannot read";
-        QTest::newRow("unknown input") << "unknown.model.json" << model(R"({"Y": "X1 + X3"})")
-                                       << QStringList{} << 2
-                                       << "unknown.model.json: outputs.Y, position 6: unknown name 'X3'";
+        QTest::newRow("missing file")
+            << "/nonexistent/m.model.json" << QByteArray() << QStringList{} << 2
+            << "/nonexistent/m.model.json: cannot read";
+        QTest::newRow("unknown input")
+            << "unknown.model.json" << model(R"({"Y": "X1 + X3"})") << QStringList{} << 2
+            << "unknown.model.json: outputs.Y, position 6: unknown name 'X3'";
         QTest::newRow("bad trials") << "ok.model.json" << model(R"({"Y": "X1 + X2"})")
                                     << QStringList{"--trials", "5"} << 2 << "--trials: at least";
-        QTest::newRow("not a number") << "ok2.model.json" << model(R"({"Y": "X1 + X2"})")
-                                      << QStringList{"--seed", "-1"} << 2 << "--seed: expected a whole number";
+        QTest::newRow("not a number")
+            << "ok2.model.json" << model(R"({"Y": "X1 + X2"})") << QStringList{"--seed", "-1"} << 2
+            << "--seed: expected a whole number";
         // sqrt of a negative number: at the expectations (the GUM framework), or only in some
         // trials (the Monte Carlo names the output and the trial).
         QTest::newRow("NaN at the estimate")
@@ -147,7 +167,8 @@ private slots:
             << "GUM framework: model output 'Y' is NaN at the input values";
         QTest::newRow("NaN in a trial")
             << "nan2.model.json" << model(R"m({"Y": "sqrt(X1 - 0.8)"})m")
-            << QStringList{"--trials", "1000"} << 1 << "Monte Carlo: model output 'Y' is NaN in trial";
+            << QStringList{"--trials", "1000"} << 1
+            << "Monte Carlo: model output 'Y' is NaN in trial";
     }
     void errors() {
         QFETCH(QString, file);

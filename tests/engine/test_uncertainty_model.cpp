@@ -7,14 +7,13 @@
 
 #include <triaxcal/engine/uncertainty_model.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <QFile>
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 using namespace triaxcal;
@@ -59,8 +58,8 @@ const ModelOutputResult& output(const ModelResult& r, const UncertaintyModel& m,
 // A model text of one output "Y" over the given inputs JSON.
 std::string model_text(const std::string& outputs, const std::string& inputs,
                        const std::string& extra = "") {
-    return j("{'format': 'triaxcal-model/1', 'outputs': ") + outputs + j(", 'inputs': ") +
-           inputs + extra + "}";
+    return j("{'format': 'triaxcal-model/1', 'outputs': ") + outputs + j(", 'inputs': ") + inputs +
+           extra + "}";
 }
 
 // The problems of a model text, each described.
@@ -175,8 +174,9 @@ private slots:
         QTest::newRow("rectangular") << q("{'dist': 'rectangular', 'low': -1, 'high': 3}") << 1.0
                                      << 4.0 / std::sqrt(12.0) << -1.0 << 3.0;
         // (b − a)²(1 + β²)/24
-        QTest::newRow("trapezoidal") << q("{'dist': 'trapezoidal', 'low': 0, 'high': 2, 'beta': 0.5}")
-                                     << 1.0 << std::sqrt(4.0 * 1.25 / 24.0) << 0.0 << 2.0;
+        QTest::newRow("trapezoidal")
+            << q("{'dist': 'trapezoidal', 'low': 0, 'high': 2, 'beta': 0.5}") << 1.0
+            << std::sqrt(4.0 * 1.25 / 24.0) << 0.0 << 2.0;
         // half-width 2 ± 0.5: w²/3 + d²/9 (JCGM 101 §6.4.3.3)
         QTest::newRow("curvilinear_trapezoid")
             << q("{'dist': 'curvilinear_trapezoid', 'mean': 1, 'halfwidth': 2, 'd': 0.5}") << 1.0
@@ -187,8 +187,8 @@ private slots:
                                  << 2.0 / std::sqrt(2.0) << 1.0 << 5.0;
         QTest::newRow("t") << q("{'dist': 't', 'mean': 1, 'scale': 2, 'dof': 10}") << 1.0
                            << 2.0 * std::sqrt(10.0 / 8.0) << -inf << inf;
-        QTest::newRow("exponential") << q("{'dist': 'exponential', 'mean': 2.5}") << 2.5 << 2.5
-                                     << 0.0 << inf;
+        QTest::newRow("exponential")
+            << q("{'dist': 'exponential', 'mean': 2.5}") << 2.5 << 2.5 << 0.0 << inf;
         QTest::newRow("gamma") << q("{'dist': 'gamma', 'shape': 3.5, 'scale': 0.5}") << 1.75
                                << std::sqrt(3.5) * 0.5 << 0.0 << inf;
         QTest::newRow("constant") << q("{'dist': 'constant', 'value': 7}") << 7.0 << 0.0 << 7.0
@@ -200,9 +200,10 @@ private slots:
         QFETCH(double, sd);
         QFETCH(double, low);
         QFETCH(double, high);
-        auto m = parse_model_json(model_text(j("{'Y': 'X'}"), "{\"X\": " + input.toStdString() + "}",
-                                             j(", 'mc': {'trials': 1000000, 'seed': 7}")),
-                                  "test");
+        auto m =
+            parse_model_json(model_text(j("{'Y': 'X'}"), "{\"X\": " + input.toStdString() + "}",
+                                        j(", 'mc': {'trials': 1000000, 'seed': 7}")),
+                             "test");
         QVERIFY2(m, m ? "" : m.error().message.c_str());
         auto r = evaluate_model(*m, {.keep_values = true});
         QVERIFY2(r, r ? "" : r.error().message.c_str());
@@ -214,8 +215,10 @@ private slots:
         TC_COMPARE_ABS(y.mc.u, sd, 1e-2 * sd + 1e-12);
         QVERIFY2(y.mc.values.front() >= low && y.mc.values.back() <= high,
                  qPrintable(QStringLiteral("drawn [%1, %2] outside [%3, %4]")
-                                .arg(y.mc.values.front()).arg(y.mc.values.back())
-                                .arg(low).arg(high)));
+                                .arg(y.mc.values.front())
+                                .arg(y.mc.values.back())
+                                .arg(low)
+                                .arg(high)));
         TC_COMPARE_REL(y.gum.estimate, mean, 1e-12);
         TC_COMPARE_ABS(y.gum.u, sd, 1e-9 * sd);
     }
@@ -223,10 +226,10 @@ private slots:
     // JCGM 100 §5.1.2 note: Y = X1·X2 with both expectations 0 has no first-order
     // uncertainty; the higher-order terms give u = u1·u2, which Monte Carlo confirms.
     void higher_order_terms_through_formulas() {
-        const std::string text =
-            model_text(j("{'Y': 'X1 * X2'}"),
-                       j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 0.5}, 'X2': {'dist': 'normal', 'mean': 0, 'sd': 0.2}}"),
-                       j(", 'mc': {'trials': 200000, 'seed': 3}"));
+        const std::string text = model_text(j("{'Y': 'X1 * X2'}"),
+                                            j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 0.5}, "
+                                              "'X2': {'dist': 'normal', 'mean': 0, 'sd': 0.2}}"),
+                                            j(", 'mc': {'trials': 200000, 'seed': 3}"));
         auto first = parse_model_json(text, "first");
         QVERIFY(first);
         auto r1 = evaluate_model(*first);
@@ -246,11 +249,13 @@ private slots:
     // Welch-Satterthwaite with degrees of freedom per input: Y = X1 + X2, u1 = u2 = 1, ν1 = 4,
     // ν2 = ∞: ν_eff = u⁴/(u1⁴/ν1) = 16, k = t₁₆(0.975) = 2.1199; a t input brings its own ν.
     void degrees_of_freedom_per_input() {
-        auto m = parse_model_json(
-            model_text(j("{'Y': 'X1 + X2', 'W': 'X1 + T'}"),
-                       j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 1, 'dof': 4}, 'X2': {'dist': 'normal', 'mean': 0, 'sd': 1}, 'T': {'dist': 't', 'mean': 0, 'scale': 1, 'dof': 6}}"),
-                       j(", 'mc': {'trials': 20000, 'seed': 1}")),
-            "dof");
+        auto m =
+            parse_model_json(model_text(j("{'Y': 'X1 + X2', 'W': 'X1 + T'}"),
+                                        j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 1, 'dof': "
+                                          "4}, 'X2': {'dist': 'normal', 'mean': 0, 'sd': 1}, 'T': "
+                                          "{'dist': 't', 'mean': 0, 'scale': 1, 'dof': 6}}"),
+                                        j(", 'mc': {'trials': 20000, 'seed': 1}")),
+                             "dof");
         QVERIFY2(m, m ? "" : m.error().message.c_str());
         auto r = evaluate_model(*m);
         QVERIFY(r);
@@ -285,8 +290,9 @@ private slots:
             QVERIFY2(line.at(k).is_number(), k);
         const double lo = x.at("gum").at("interval").at(0).get<double>();
         const double hi = x.at("gum").at("interval").at(1).get<double>();
-        TC_COMPARE_REL(hi - lo, 2.0 * x.at("gum").at("k").get<double>() *
-                                    x.at("gum").at("u").get<double>(), 1e-12);
+        TC_COMPARE_REL(hi - lo,
+                       2.0 * x.at("gum").at("k").get<double>() * x.at("gum").at("u").get<double>(),
+                       1e-12);
     }
 
     // A model written and read back is the same model.
@@ -321,7 +327,8 @@ private slots:
         }
         std::vector<double> y(3 * trials);
         c->evaluate_block(trials, x, y);
-        for (const std::size_t t : {std::size_t{0}, std::size_t{4095}, std::size_t{4096}, trials - 1}) {
+        for (const std::size_t t :
+             {std::size_t{0}, std::size_t{4095}, std::size_t{4096}, trials - 1}) {
             double one[3];
             const double xt[3] = {x[t], x[trials + t], x[2 * trials + t]};
             c->evaluate(xt, one);
@@ -358,7 +365,8 @@ private slots:
     void bad_models_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("expected"); // in the description
-        const auto normal = std::string(j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': {'dist': 'normal', 'mean': 2, 'sd': 0.2}}"));
+        const auto normal = std::string(j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': "
+                                          "{'dist': 'normal', 'mean': 2, 'sd': 0.2}}"));
         const auto row = [](const char* name, const std::string& text, const char* expected) {
             QTest::newRow(name) << QString::fromStdString(text) << QString::fromUtf8(expected);
         };
@@ -388,15 +396,19 @@ private slots:
             model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'rectangular', 'low': 2, 'high': 1}}")),
             "inputs.X1: rectangular");
         row("t without variance",
-            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 't', 'mean': 0, 'scale': 1, 'dof': 2}}")),
+            model_text(j("{'Y': 'X1'}"),
+                       j("{'X1': {'dist': 't', 'mean': 0, 'scale': 1, 'dof': 2}}")),
             "inputs.X1: a t distribution needs dof > 2");
         row("negative dof",
-            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 1, 'dof': -3}}")),
+            model_text(j("{'Y': 'X1'}"),
+                       j("{'X1': {'dist': 'normal', 'mean': 0, 'sd': 1, 'dof': -3}}")),
             "inputs.X1.dof: degrees of freedom must be positive");
         row("not positive definite",
-            model_text(j("{'Y': 'X1 + X2 + X3'}"),
-                       j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': {'dist': 'normal', 'mean': 2, 'sd': 0.2}, 'X3': {'dist': 'normal', 'mean': 2, 'sd': 0.2}}"),
-                       j(", 'correlations': [['X1', 'X2', 0.9], ['X1', 'X3', 0.9], ['X2', 'X3', -0.9]]")),
+            model_text(
+                j("{'Y': 'X1 + X2 + X3'}"),
+                j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': {'dist': 'normal', "
+                  "'mean': 2, 'sd': 0.2}, 'X3': {'dist': 'normal', 'mean': 2, 'sd': 0.2}}"),
+                j(", 'correlations': [['X1', 'X2', 0.9], ['X1', 'X3', 0.9], ['X2', 'X3', -0.9]]")),
             "correlations: ");
         row("correlation out of range",
             model_text(j("{'Y': 'X1 + X2'}"), normal, j(", 'correlations': [['X1', 'X2', 1.5]]")),
@@ -406,7 +418,8 @@ private slots:
             "correlations[0]: 'Q' is not an input");
         row("correlated rectangular",
             model_text(j("{'Y': 'X1 + X2'}"),
-                       j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': {'dist': 'rectangular', 'low': 0, 'high': 1}}"),
+                       j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1}, 'X2': {'dist': "
+                         "'rectangular', 'low': 0, 'high': 1}}"),
                        j(", 'correlations': [['X1', 'X2', 0.5]]")),
             "correlations[0]: 'X2' is rectangular: Monte Carlo draws correlated inputs as one "
             "multivariate normal");
@@ -414,14 +427,17 @@ private slots:
             model_text(j("{'Y': 'sin'}"), j("{'sin': {'dist': 'normal', 'mean': 1, 'sd': 1}}")),
             "inputs.sin: 'sin' is a function or constant");
         row("invalid input name",
-            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 1}, 'ph?': {'dist': 'normal', 'mean': 1, 'sd': 1}}")),
+            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 1}, 'ph?': "
+                                           "{'dist': 'normal', 'mean': 1, 'sd': 1}}")),
             "inputs.ph?: 'ph?' is not a valid name");
         row("output named as an input", model_text(j("{'X1': 'X2'}"), normal),
             "outputs.X1: 'X1' is already the name of an input");
         row("duplicate key",
-            model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1, 'sd': 2}}")),
+            model_text(j("{'Y': 'X1'}"),
+                       j("{'X1': {'dist': 'normal', 'mean': 1, 'sd': 0.1, 'sd': 2}}")),
             "inputs.X1.sd: appears twice");
-        row("JSON syntax error", "{\"format\": \"triaxcal-model/1\",\n \"outputs\": {\"Y\" \"X1\"}}",
+        row("JSON syntax error",
+            "{\"format\": \"triaxcal-model/1\",\n \"outputs\": {\"Y\" \"X1\"}}",
             "the model (line 2, column 21): not valid JSON");
         row("number beyond a double",
             model_text(j("{'Y': 'X1'}"), j("{'X1': {'dist': 'normal', 'mean': 1e999, 'sd': 1}}")),
@@ -433,9 +449,11 @@ private slots:
             "trials: unknown field");
         row("too few trials", model_text(j("{'Y': 'X1'}"), normal, j(", 'mc': {'trials': 10}")),
             "mc.trials: at least 21 trials");
-        row("coverage probability", model_text(j("{'Y': 'X1'}"), normal, j(", 'coverage_probability': 1.2")),
+        row("coverage probability",
+            model_text(j("{'Y': 'X1'}"), normal, j(", 'coverage_probability': 1.2")),
             "coverage_probability: must lie strictly between 0 and 1");
-        row("fractional trials", model_text(j("{'Y': 'X1'}"), normal, j(", 'mc': {'trials': 1000.5}")),
+        row("fractional trials",
+            model_text(j("{'Y': 'X1'}"), normal, j(", 'mc': {'trials': 1000.5}")),
             "mc.trials: expected a whole number");
     }
     void bad_models() {

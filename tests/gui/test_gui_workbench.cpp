@@ -10,6 +10,7 @@
 // The budget defaults tab has its own test (test_gui_workbench_budget.cpp).
 #include "workbench_editor.hpp"
 #include "workbench_inputs.hpp"
+#include "workbench_lab.hpp"
 #include "workbench_page.hpp"
 #include "workbench_results.hpp"
 
@@ -142,29 +143,13 @@ QString read_text(const QString& path) {
 class TestGuiWorkbench : public QObject {
     Q_OBJECT
 
-    std::optional<QTemporaryDir> dir_;
-    std::optional<store::Database> db_;
-    std::unique_ptr<AppContext> context_;
-    std::int64_t admin_id_ = 0;
+    std::optional<test::WorkbenchLab> lab_;
     std::optional<store::User> metrologist_;
-
-    store::User add(store::Role role, const char* username) {
-        auto hash = session::hash_password("a long enough password");
-        store::User user;
-        user.username = username;
-        user.full_name = username;
-        user.role = role;
-        auto added = session::add_user(*db_, admin_id_, user, *hash);
-        if (!added) {
-            qFatal("%s", added.error().message.c_str());
-        }
-        return *added;
-    }
 
     /// The page shown, signed in as the metrologist.
     std::unique_ptr<WorkbenchPage> page() {
-        context_->set_user(metrologist_);
-        auto p = std::make_unique<WorkbenchPage>(*context_);
+        lab_->context->set_user(metrologist_);
+        auto p = std::make_unique<WorkbenchPage>(*lab_->context);
         p->resize(1400, 900);
         p->show();
         if (!QTest::qWaitForWindowExposed(p.get())) {
@@ -204,25 +189,10 @@ private slots:
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName(QStringLiteral("TriaxCal-test-workbench"));
         QSettings().clear();
-        dir_.emplace();
-        const QString path = dir_->filePath(QStringLiteral("lab.db"));
-        auto opened = store::Database::open(path);
-        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        db_.emplace(std::move(*opened));
-        context_ = std::make_unique<AppContext>(*db_, path, rig::RigConfig{});
-        store::Laboratory lab;
-        lab.name = "Vibration Lab";
-        auto admin = session::create_first_administrator(*db_, lab, "admin", "Ada Administrator",
-                                                         "correct horse battery");
-        QVERIFY2(admin, admin ? "" : admin.error().message.c_str());
-        admin_id_ = admin->id;
-        metrologist_ = add(store::Role::metrologist, "mia");
+        lab_.emplace();
+        metrologist_ = lab_->add(store::Role::metrologist, "mia");
     }
-    void cleanupTestCase() {
-        context_.reset();
-        db_.reset();
-        dir_.reset();
-    }
+    void cleanupTestCase() { lab_.reset(); }
 
     void the_example_is_loaded_and_runnable() {
         auto p = page();
@@ -552,7 +522,7 @@ private slots:
         QCOMPARE(editor.model().correlations.size(), std::size_t{1});
         QVERIFY(editor.model().mc.adaptive);
 
-        const QString path = dir_->filePath(QStringLiteral("what-if.model.json"));
+        const QString path = lab_->dir.filePath(QStringLiteral("what-if.model.json"));
         click(*p, "saveModelButton");
         choose_file(*p, "saveModelDialog", path);
         QTRY_VERIFY(QFile::exists(path));
@@ -569,8 +539,8 @@ private slots:
         QCOMPARE(engine::model_to_json(editor.model()), before);
 
         // A bad file: refused, naming it, and the model shown stays.
-        QVERIFY(QDir(dir_->path()).mkpath(QStringLiteral("received")));
-        const QString bad = dir_->filePath(QStringLiteral("received/broken.model.json"));
+        QVERIFY(QDir(lab_->dir.path()).mkpath(QStringLiteral("received")));
+        const QString bad = lab_->dir.filePath(QStringLiteral("received/broken.model.json"));
         QFile f(bad);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(R"({"format": "triaxcal-model/1", "outputs": {"Y": "X1 +"}, "inputs": {}})");
@@ -585,7 +555,7 @@ private slots:
 
         // A model with problems is not saved (it could not be opened again).
         retype(&editor.outputs_editor(), QStringLiteral("Y = X1 +"));
-        const QString unsaved = dir_->filePath(QStringLiteral("unsaved.model.json"));
+        const QString unsaved = lab_->dir.filePath(QStringLiteral("unsaved.model.json"));
         QVERIFY(!p->save_model(unsaved));
         QVERIFY(!QFile::exists(unsaved));
         QVERIFY2(error->text().contains(QStringLiteral("problem")), qPrintable(error->text()));
@@ -599,7 +569,7 @@ private slots:
         run_and_wait(*p);
         const QString u = label_text(*p, "gumU");
         QCOMPARE(u, QStringLiteral("2.00"));
-        const QString path = dir_->filePath(QStringLiteral("report.pdf"));
+        const QString path = lab_->dir.filePath(QStringLiteral("report.pdf"));
         click(*p, "exportPdfButton");
         choose_file(*p, "exportPdfDialog", path);
         QTRY_VERIFY_WITH_TIMEOUT(!p->exporting(), run_timeout_ms);
@@ -619,8 +589,8 @@ private slots:
     }
 
     void the_navigation_reaches_the_workbench() {
-        context_->set_user(metrologist_);
-        MainWindow window(*context_);
+        lab_->context->set_user(metrologist_);
+        MainWindow window(*lab_->context);
         auto* navigation = window.findChild<QListWidget*>(QStringLiteral("navigation"));
         auto* page = window.findChild<WorkbenchPage*>();
         QVERIFY(navigation && page);
@@ -638,8 +608,8 @@ private slots:
     }
 
     void a_language_switch_keeps_the_model() {
-        context_->set_user(metrologist_);
-        MainWindow window(*context_);
+        lab_->context->set_user(metrologist_);
+        MainWindow window(*lab_->context);
         auto* page = window.findChild<WorkbenchPage*>();
         QVERIFY(page);
         retype(child<QLineEdit>(*page, "modelTitle"), QStringLiteral("Kept across languages"));

@@ -6,6 +6,7 @@
 // shows; an operator sees the defaults read-only with a note naming who changes them, and the
 // core refuses the operator too. The workbench page holds the tab.
 #include "workbench_budget.hpp"
+#include "workbench_lab.hpp"
 #include "workbench_page.hpp"
 
 #include <triaxcal/session/auth.hpp>
@@ -60,29 +61,13 @@ void click(QWidget& parent, const char* button) {
 class TestGuiWorkbenchBudget : public QObject {
     Q_OBJECT
 
-    std::optional<QTemporaryDir> dir_;
-    std::optional<store::Database> db_;
-    std::unique_ptr<AppContext> context_;
-    std::int64_t admin_id_ = 0;
+    std::optional<test::WorkbenchLab> lab_;
     std::optional<store::User> metrologist_;
     std::optional<store::User> operator_;
 
-    store::User add(store::Role role, const char* username) {
-        auto hash = session::hash_password("a long enough password");
-        store::User user;
-        user.username = username;
-        user.full_name = username;
-        user.role = role;
-        auto added = session::add_user(*db_, admin_id_, user, *hash);
-        if (!added) {
-            qFatal("%s", added.error().message.c_str());
-        }
-        return *added;
-    }
-
     /// The tab shown for whoever is signed in.
     std::unique_ptr<WorkbenchBudgetTab> shown_tab() {
-        auto tab = std::make_unique<WorkbenchBudgetTab>(*context_);
+        auto tab = std::make_unique<WorkbenchBudgetTab>(*lab_->context);
         tab->resize(1200, 700);
         tab->show();
         if (!QTest::qWaitForWindowExposed(tab.get())) {
@@ -93,29 +78,14 @@ class TestGuiWorkbenchBudget : public QObject {
 
 private slots:
     void initTestCase() {
-        dir_.emplace();
-        const QString path = dir_->filePath(QStringLiteral("lab.db"));
-        auto opened = store::Database::open(path);
-        QVERIFY2(opened, opened ? "" : opened.error().message.c_str());
-        db_.emplace(std::move(*opened));
-        context_ = std::make_unique<AppContext>(*db_, path, rig::RigConfig{});
-        store::Laboratory lab;
-        lab.name = "Vibration Lab";
-        auto admin = session::create_first_administrator(*db_, lab, "admin", "Ada Administrator",
-                                                         "correct horse battery");
-        QVERIFY2(admin, admin ? "" : admin.error().message.c_str());
-        admin_id_ = admin->id;
-        metrologist_ = add(store::Role::metrologist, "mia");
-        operator_ = add(store::Role::operator_, "otto");
+        lab_.emplace();
+        metrologist_ = lab_->add(store::Role::metrologist, "mia");
+        operator_ = lab_->add(store::Role::operator_, "otto");
     }
-    void cleanupTestCase() {
-        context_.reset();
-        db_.reset();
-        dir_.reset();
-    }
+    void cleanupTestCase() { lab_.reset(); }
 
     void a_metrologist_changes_the_budget_defaults() {
-        context_->set_user(metrologist_);
+        lab_->context->set_user(metrologist_);
         auto p = shown_tab();
         auto* tilt = child<QDoubleSpinBox>(*p, "budgetTilt");
         auto* reason = child<QLineEdit>(*p, "budgetReason");
@@ -125,7 +95,7 @@ private slots:
         QVERIFY(!child<QLabel>(*p, "budgetReadOnly")->isVisible());
         QVERIFY(!tilt->isReadOnly());
         QCOMPARE(tilt->value(), 0.1);
-        const engine::BudgetDefaults before = *session::budget_defaults(*db_);
+        const engine::BudgetDefaults before = *session::budget_defaults(*lab_->db);
 
         // Without a reason: refused, nothing stored.
         retype(tilt, QStringLiteral("0.2"));
@@ -133,7 +103,8 @@ private slots:
         click(*p, "saveBudgetButton");
         QVERIFY(error->isVisible());
         QVERIFY2(error->text().contains(QStringLiteral("reason")), qPrintable(error->text()));
-        QCOMPARE(session::budget_defaults(*db_)->tilt_halfwidth_deg, before.tilt_halfwidth_deg);
+        QCOMPARE(session::budget_defaults(*lab_->db)->tilt_halfwidth_deg,
+                 before.tilt_halfwidth_deg);
 
         // With one: stored, audited, and the note says for which calibrations.
         const QString why = QStringLiteral("new tilt gauge, ±0.2° per its certificate");
@@ -142,13 +113,13 @@ private slots:
         QVERIFY2(!error->isVisible(), qPrintable(error->text()));
         QVERIFY2(message->text().contains(QStringLiteral("from now on")),
                  qPrintable(message->text()));
-        const engine::BudgetDefaults after = *session::budget_defaults(*db_);
+        const engine::BudgetDefaults after = *session::budget_defaults(*lab_->db);
         QCOMPARE(after.tilt_halfwidth_deg, 0.2);
         // The fields not touched keep their values exactly.
         QCOMPARE(after.daq_gain_halfwidth_rel, before.daq_gain_halfwidth_rel);
         QCOMPARE(after.spurious_amplitude_halfwidth_ms2, before.spurious_amplitude_halfwidth_ms2);
         QCOMPARE(after.thd_model, before.thd_model);
-        auto audit = store::list_audit(*db_);
+        auto audit = store::list_audit(*lab_->db);
         QVERIFY(audit);
         bool audited = false;
         for (const store::AuditEntry& entry : *audit) {
@@ -164,11 +135,12 @@ private slots:
         QTest::keyClicks(reason, QStringLiteral("DAQ recalibrated"));
         QTest::keyClick(reason, Qt::Key_Return);
         QVERIFY2(!error->isVisible(), qPrintable(error->text()));
-        QVERIFY(std::abs(session::budget_defaults(*db_)->daq_gain_halfwidth_rel - 0.001) < 1e-15);
+        QVERIFY(std::abs(session::budget_defaults(*lab_->db)->daq_gain_halfwidth_rel - 0.001) <
+                1e-15);
     }
 
     void an_operator_sees_the_budget_read_only() {
-        context_->set_user(operator_);
+        lab_->context->set_user(operator_);
         auto tab = shown_tab();
         WorkbenchBudgetTab& p = *tab;
         auto* note = child<QLabel>(p, "budgetReadOnly");
@@ -176,24 +148,24 @@ private slots:
         QVERIFY2(note->text().contains(QStringLiteral("metrologist")), qPrintable(note->text()));
         auto* tilt = child<QDoubleSpinBox>(p, "budgetTilt");
         QVERIFY(tilt->isReadOnly());
-        QCOMPARE(tilt->value(), session::budget_defaults(*db_)->tilt_halfwidth_deg);
+        QCOMPARE(tilt->value(), session::budget_defaults(*lab_->db)->tilt_halfwidth_deg);
         QVERIFY(!child<QPushButton>(p, "saveBudgetButton")->isEnabled());
         QVERIFY(!child<QLineEdit>(p, "budgetReason")->isEnabled());
         QVERIFY(!child<QComboBox>(p, "budgetThdModel")->isEnabled());
-        const double stored = session::budget_defaults(*db_)->tilt_halfwidth_deg;
+        const double stored = session::budget_defaults(*lab_->db)->tilt_halfwidth_deg;
         QTest::keyClicks(tilt, QStringLiteral("9"));
         QCOMPARE(tilt->value(), stored);
         // The core refuses too.
         QVERIFY(!p.save());
         // Signed in as the metrologist, the same screen becomes editable.
-        context_->set_user(metrologist_);
+        lab_->context->set_user(metrologist_);
         QVERIFY(!note->isVisible());
         QVERIFY(!tilt->isReadOnly());
     }
 
     void the_workbench_holds_the_tab() {
-        context_->set_user(metrologist_);
-        WorkbenchPage page(*context_);
+        lab_->context->set_user(metrologist_);
+        WorkbenchPage page(*lab_->context);
         auto* tab = page.findChild<WorkbenchBudgetTab*>();
         QCOMPARE(tab, &page.budget());
         page.show_tab(WorkbenchPage::BudgetTab);

@@ -3,6 +3,8 @@
 // audit trail with its user, reason and old and new values; anyone else, a blank reason or a
 // value out of range is refused, naming why, and changes nothing; a calibration session keeps
 // the defaults in force when it was created, so a change applies to later calibrations only.
+#include "result_checks.hpp"
+
 #include <triaxcal/session/budget_defaults.hpp>
 #include <triaxcal/session/calibration_setup.hpp>
 #include <triaxcal/session/demo.hpp>
@@ -28,22 +30,7 @@ using namespace triaxcal;
 
 namespace {
 
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
-
-#define REFUSED_WITH(result, part)                                                                \
-    do {                                                                                          \
-        const auto& r_ = (result);                                                                \
-        QVERIFY2(!r_.ok(), "expected a refusal");                                                 \
-        QVERIFY2(contains(r_.error().message, part), r_.error().message.c_str());                 \
-    } while (false)
-
-#define OK(result)                                                                                \
-    do {                                                                                          \
-        const auto& r_ = (result);                                                                \
-        QVERIFY2(r_.ok(), r_ ? "" : r_.error().message.c_str());                                  \
-    } while (false)
+using triaxcal::test::contains;
 
 const store::Actor setup_actor{std::nullopt, "tester", "budget defaults test"};
 

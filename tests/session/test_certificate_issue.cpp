@@ -5,6 +5,8 @@
 // a reissue superseding the old certificate, and the issue refused while an item is missing.
 #include "certificate_lab.hpp"
 
+#include "result_checks.hpp"
+
 #include <triaxcal/report/dcc.hpp>
 #include <triaxcal/session/certificate_issue.hpp>
 #include <triaxcal/session/review.hpp>
@@ -24,15 +26,7 @@ using store::SignatureMeaning;
 
 namespace {
 
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
-
-#define OK(result)                                                                                \
-    do {                                                                                          \
-        const auto& r_ = (result);                                                                \
-        QVERIFY2(r_.ok(), r_ ? "" : r_.error().message.c_str());                                  \
-    } while (false)
+using triaxcal::test::contains;
 
 session::DraftRequest draft_request(std::int64_t session_id) {
     session::DraftRequest r = lab_draft_request(session_id);

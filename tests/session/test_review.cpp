@@ -3,6 +3,8 @@
 // account cannot sign; a changed body needs signing again; every signature is audited.
 #include "certificate_lab.hpp"
 
+#include "result_checks.hpp"
+
 #include <triaxcal/session/certificate_issue.hpp>
 #include <triaxcal/session/review.hpp>
 #include <triaxcal/store/audit.hpp>
@@ -23,22 +25,7 @@ Result<store::Signature> sign_as(store::Database& db, std::int64_t session, Sign
     return session::sign(db, {session, m, user, "test"}, password, now());
 }
 
-bool contains(const std::string& text, std::string_view part) {
-    return text.find(part) != std::string::npos;
-}
-
-#define REFUSED_WITH(result, part)                                                                \
-    do {                                                                                          \
-        const auto& r_ = (result);                                                                \
-        QVERIFY2(!r_.ok(), "expected a refusal");                                                 \
-        QVERIFY2(contains(r_.error().message, part), r_.error().message.c_str());                 \
-    } while (false)
-
-#define OK(result)                                                                                \
-    do {                                                                                          \
-        const auto& r_ = (result);                                                                \
-        QVERIFY2(r_.ok(), r_ ? "" : r_.error().message.c_str());                                  \
-    } while (false)
+using triaxcal::test::contains;
 
 
 } // namespace

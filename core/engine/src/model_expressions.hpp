@@ -6,7 +6,6 @@
 #include <triaxcal/engine/uncertainty_model.hpp>
 
 #include <muParser.h>
-
 #include <set>
 #include <string>
 #include <string_view>

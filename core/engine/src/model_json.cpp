@@ -4,10 +4,9 @@
 
 #include <triaxcal/engine/uncertainty_model.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <set>
 
 namespace triaxcal::engine {
@@ -61,8 +60,7 @@ public:
     }
 
     // A whole number ≥ low; 1e6 (a JSON float) counts when it is whole.
-    std::optional<std::uint64_t> whole(const json& v, const std::string& field,
-                                       std::uint64_t low) {
+    std::optional<std::uint64_t> whole(const json& v, const std::string& field, std::uint64_t low) {
         if (v.is_number_float()) {
             const double d = v.get<double>();
             if (d >= static_cast<double>(low) && d < 9.0e15 && d == std::floor(d))
@@ -102,7 +100,8 @@ public:
         const std::string field = "inputs." + name;
         if (!v.is_object()) {
             add(field, "expected an object such as {\"dist\": \"normal\", \"mean\": 1, \"sd\": "
-                       "0.1}, found " + type_name(v));
+                       "0.1}, found " +
+                           type_name(v));
             return std::nullopt;
         }
         const auto dist = v.find("dist");
@@ -174,8 +173,9 @@ public:
             add("", "expected a JSON object with \"format\": \"triaxcal-model/1\"");
             return m;
         }
-        only(root, "", {"format", "title", "outputs", "inputs", "correlations",
-                        "coverage_probability", "mc", "gum"});
+        only(root, "",
+             {"format", "title", "outputs", "inputs", "correlations", "coverage_probability", "mc",
+              "gum"});
         const auto format = root.find("format");
         if (format == root.end())
             add("format", "missing: the file must say \"format\": \"triaxcal-model/1\"");
@@ -196,8 +196,8 @@ public:
         } else {
             for (const auto& [name, e] : outputs->items()) {
                 if (!e.is_string())
-                    add("outputs." + name, "expected the formula as a string, found " +
-                                               type_name(e));
+                    add("outputs." + name,
+                        "expected the formula as a string, found " + type_name(e));
                 else
                     m.outputs.push_back({name, e.get<std::string>()});
             }
@@ -218,8 +218,7 @@ public:
                 for (std::size_t i = 0; i < c->size(); ++i) {
                     const json& e = (*c)[i];
                     const std::string field = "correlations[" + std::to_string(i) + "]";
-                    if (!e.is_array() || e.size() != 3 || !e[0].is_string() ||
-                        !e[1].is_string()) {
+                    if (!e.is_array() || e.size() != 3 || !e[0].is_string() || !e[1].is_string()) {
                         add(field, "expected [\"A\", \"B\", r], found " + e.dump());
                         continue;
                     }
@@ -236,8 +235,7 @@ public:
             if (!mc->is_object()) {
                 add("mc", "expected an object such as {\"trials\": 1000000, \"seed\": 1}");
             } else {
-                only(*mc, "mc", {"trials", "seed", "adaptive", "significant_digits",
-                                 "max_trials"});
+                only(*mc, "mc", {"trials", "seed", "adaptive", "significant_digits", "max_trials"});
                 if (const auto t = mc->find("trials"); t != mc->end())
                     if (auto x = whole(*t, "mc.trials", 1))
                         m.mc.trials = static_cast<std::size_t>(*x);
@@ -310,12 +308,13 @@ ParsedModel read_model_json(std::string_view text) {
                 std::string field;
                 for (std::size_t i = 1; i < path.size(); ++i)
                     field += path[i] + ".";
-                duplicates.push_back({field + last_key, -1, 0, 0,
-                                      "appears twice in the same object: keep one"});
+                duplicates.push_back(
+                    {field + last_key, -1, 0, 0, "appears twice in the same object: keep one"});
             }
             break;
         }
-        default: break;
+        default:
+            break;
         }
         return true;
     };

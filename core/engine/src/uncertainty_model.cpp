@@ -71,9 +71,8 @@ int assignment_position(std::string_view e) {
         if (before == '<' || before == '>' || before == '!')
             continue;
         // +=, -=, *=, /= and plain = all assign.
-        return static_cast<int>(before == '+' || before == '-' || before == '*' || before == '/'
-                                    ? i - 1
-                                    : i);
+        return static_cast<int>(
+            before == '+' || before == '-' || before == '*' || before == '/' ? i - 1 : i);
     }
     return -1;
 }
@@ -114,9 +113,11 @@ std::optional<ModelProblem> expression_problem(const std::string& field,
                 std::string known;
                 for (std::size_t i = 0; i < inputs.size() && i < 12; ++i)
                     known += (i ? ", " : "") + inputs[i];
-                return problem(at, "unknown name '" + token + "': it is neither an input nor a "
+                return problem(at,
+                               "unknown name '" + token +
+                                   "': it is neither an input nor a "
                                    "function; add it as an input" +
-                                       (known.empty() ? std::string() : " (inputs: " + known + ")"));
+                                   (known.empty() ? std::string() : " (inputs: " + known + ")"));
             }
             return problem(at, "unexpected '" + token + "'");
         case mu::ecUNEXPECTED_EOF:
@@ -165,7 +166,10 @@ constexpr std::array<KindInfo, 10> kind_info = {{
     {DistributionKind::normal, "normal", {"mean", "sd", ""}, 2},
     {DistributionKind::rectangular, "rectangular", {"low", "high", ""}, 2},
     {DistributionKind::trapezoidal, "trapezoidal", {"low", "high", "beta"}, 3},
-    {DistributionKind::curvilinear_trapezoid, "curvilinear_trapezoid", {"mean", "halfwidth", "d"}, 3},
+    {DistributionKind::curvilinear_trapezoid,
+     "curvilinear_trapezoid",
+     {"mean", "halfwidth", "d"},
+     3},
     {DistributionKind::triangular, "triangular", {"low", "high", ""}, 2},
     {DistributionKind::arcsine, "arcsine", {"mean", "halfwidth", ""}, 2},
     {DistributionKind::student_t, "t", {"mean", "scale", "dof"}, 3},
@@ -221,16 +225,24 @@ Result<Distribution> make_distribution(DistributionKind kind, std::span<const do
         if (!std::isfinite(p[0]))
             return make_error("constant: value must be a finite number");
         return Distribution::constant(p[0]);
-    case DistributionKind::normal: return Distribution::normal(p[0], p[1]);
-    case DistributionKind::rectangular: return Distribution::rectangular(p[0], p[1]);
-    case DistributionKind::trapezoidal: return Distribution::trapezoidal(p[0], p[1], p[2]);
+    case DistributionKind::normal:
+        return Distribution::normal(p[0], p[1]);
+    case DistributionKind::rectangular:
+        return Distribution::rectangular(p[0], p[1]);
+    case DistributionKind::trapezoidal:
+        return Distribution::trapezoidal(p[0], p[1], p[2]);
     case DistributionKind::curvilinear_trapezoid:
         return Distribution::curvilinear_trapezoid(p[0], p[1], p[2]);
-    case DistributionKind::triangular: return Distribution::triangular(p[0], p[1]);
-    case DistributionKind::arcsine: return Distribution::arcsine(p[0], p[1]);
-    case DistributionKind::student_t: return Distribution::student_t(p[0], p[1], p[2]);
-    case DistributionKind::exponential: return Distribution::exponential(p[0]);
-    case DistributionKind::gamma: return Distribution::gamma(p[0], p[1]);
+    case DistributionKind::triangular:
+        return Distribution::triangular(p[0], p[1]);
+    case DistributionKind::arcsine:
+        return Distribution::arcsine(p[0], p[1]);
+    case DistributionKind::student_t:
+        return Distribution::student_t(p[0], p[1], p[2]);
+    case DistributionKind::exponential:
+        return Distribution::exponential(p[0]);
+    case DistributionKind::gamma:
+        return Distribution::gamma(p[0], p[1]);
     }
     return make_error("unknown distribution");
 }
@@ -274,11 +286,13 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
     const auto check_name = [&](const std::string& field, const std::string& name,
                                 const char* what) {
         if (!detail::valid_identifier(name)) {
-            add(field, "'" + name + "' is not a valid name: use letters, digits and _, not "
-                       "starting with a digit");
+            add(field, "'" + name +
+                           "' is not a valid name: use letters, digits and _, not "
+                           "starting with a digit");
         } else if (reserved.contains(name)) {
-            add(field, "'" + name + "' is a function or constant of the formulas; choose "
-                       "another name");
+            add(field, "'" + name +
+                           "' is a function or constant of the formulas; choose "
+                           "another name");
         } else if (auto it = taken.find(name); it != taken.end()) {
             add(field, "'" + name + "' is already the name of " + it->second);
         } else {
@@ -312,8 +326,8 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
     }
     // Correlations: known, distinct inputs, each pair once, |r| ≤ 1, then the matrix.
     const std::size_t n = m.inputs.size();
-    Eigen::MatrixXd r = Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(n),
-                                                  static_cast<Eigen::Index>(n));
+    Eigen::MatrixXd r =
+        Eigen::MatrixXd::Identity(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
     bool matrix_ok = true;
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> pairs;
     const auto index_of = [&](const std::string& name) -> std::optional<std::size_t> {
@@ -338,15 +352,18 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
             continue;
         }
         if (!std::isfinite(k.r) || std::abs(k.r) > 1.0) {
-            add(field, "r = " + format_number(k.r, 6) + " is not a correlation coefficient "
-                       "(−1 ≤ r ≤ 1)");
+            add(field, "r = " + format_number(k.r, 6) +
+                           " is not a correlation coefficient "
+                           "(−1 ≤ r ≤ 1)");
             matrix_ok = false;
             continue;
         }
         const auto key = std::minmax(*i, *j);
         if (auto [it, fresh] = pairs.emplace(key, c); !fresh) {
-            add(field, "'" + k.first + "' and '" + k.second + "' are already correlated in "
-                       "correlations[" + std::to_string(it->second) + "]");
+            add(field, "'" + k.first + "' and '" + k.second +
+                           "' are already correlated in "
+                           "correlations[" +
+                           std::to_string(it->second) + "]");
             matrix_ok = false;
             continue;
         }
@@ -378,7 +395,8 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
     const auto min_trials = static_cast<std::size_t>(std::ceil(1.0 / (1.0 - p))) + 1;
     if (!m.mc.adaptive && m.mc.trials < min_trials)
         add("mc.trials", "at least " + std::to_string(min_trials) + " trials are needed for a " +
-                             format_number(100.0 * p, 6) + " % interval (JCGM 101 §7.2 asks "
+                             format_number(100.0 * p, 6) +
+                             " % interval (JCGM 101 §7.2 asks "
                              "for at least 10⁴ times 1/(1 − p))");
     if (m.mc.significant_digits < 1 || m.mc.significant_digits > 6)
         add("mc.significant_digits", "must be 1 to 6 (JCGM 101 §7.9 uses 1 or 2)");
@@ -396,7 +414,7 @@ namespace {
 constexpr std::size_t chunk_trials = 4096;
 
 struct Evaluator {
-    std::vector<std::vector<double>> inputs; // per input, chunk_trials values
+    std::vector<std::vector<double>> inputs;          // per input, chunk_trials values
     std::vector<std::unique_ptr<mu::Parser>> parsers; // per output
 };
 
@@ -498,7 +516,9 @@ void CompiledModel::evaluate_block(std::size_t trials, std::span<const double> x
 }
 
 ModelFunction CompiledModel::function() const {
-    return [self = *this](std::span<const double> x, std::span<double> y) { self.evaluate(x, y); };
+    return [self = *this](std::span<const double> x, std::span<double> y) {
+        self.evaluate(x, y);
+    };
 }
 
 BlockModelFunction CompiledModel::block_function() const {
@@ -541,18 +561,17 @@ Result<ModelResult> evaluate_model(const UncertaintyModel& model_in,
     std::vector<GumInput> gum_inputs;
     std::vector<McInput> mc_inputs;
     for (const ModelInputSpec& in : model.inputs) {
-        const double dof = in.distribution.kind == DistributionKind::student_t
-                               ? in.distribution.c
-                               : in.dof;
-        gum_inputs.push_back({in.name, in.distribution.mean(),
-                              in.distribution.standard_uncertainty(), dof});
+        const double dof =
+            in.distribution.kind == DistributionKind::student_t ? in.distribution.c : in.dof;
+        gum_inputs.push_back(
+            {in.name, in.distribution.mean(), in.distribution.standard_uncertainty(), dof});
         mc_inputs.push_back({in.name, in.distribution});
     }
     GumOptions gum_options;
     gum_options.coverage_probability = model.coverage_probability;
     gum_options.higher_order = model.higher_order;
-    auto gum = evaluate_gum(gum_inputs, correlation, compiled->output_names(),
-                            compiled->function(), gum_options);
+    auto gum = evaluate_gum(gum_inputs, correlation, compiled->output_names(), compiled->function(),
+                            gum_options);
     if (!gum)
         return make_error("GUM framework: " + gum.error().message);
     McOptions mc_options;
@@ -569,9 +588,8 @@ Result<ModelResult> evaluate_model(const UncertaintyModel& model_in,
     auto mc = run_monte_carlo(mc_inputs, correlation, compiled->output_names(),
                               compiled->block_function(), mc_options);
     if (!mc)
-        return make_error(mc.error().message == "cancelled"
-                              ? std::string("cancelled")
-                              : "Monte Carlo: " + mc.error().message);
+        return make_error(mc.error().message == "cancelled" ? std::string("cancelled")
+                                                            : "Monte Carlo: " + mc.error().message);
     ModelResult result;
     for (std::size_t j = 0; j < model.outputs.size(); ++j) {
         ModelOutputResult o;

@@ -1,6 +1,5 @@
 // The laboratory's calibration budget defaults (budget_defaults.hpp).
 #include <triaxcal/session/budget_defaults.hpp>
-
 #include <triaxcal/store/settings.hpp>
 
 #include <algorithm>

@@ -46,15 +46,15 @@ struct ModelCorrelation {
 struct ModelMcSettings {
     std::size_t trials = 1'000'000; ///< fixed trial count (when not adaptive)
     std::uint64_t seed = 1;
-    bool adaptive = false;      ///< JCGM 101 §7.9: trials until n_dig digits are stable
-    int significant_digits = 2; ///< n_dig of §7.9 and of the §8 comparison
+    bool adaptive = false;               ///< JCGM 101 §7.9: trials until n_dig digits are stable
+    int significant_digits = 2;          ///< n_dig of §7.9 and of the §8 comparison
     std::size_t max_trials = 50'000'000; ///< adaptive: give up (not converged) beyond this
 };
 
 /// A whole model file. Names are muParser identifiers ([A-Za-z_][A-Za-z0-9_]*), unique across
 /// inputs and outputs, and none of the reserved names (the functions, `pi`, `_pi`, `_e`).
 struct UncertaintyModel {
-    std::vector<ModelOutput> outputs; ///< in file order
+    std::vector<ModelOutput> outputs;   ///< in file order
     std::vector<ModelInputSpec> inputs; ///< in file order
     std::vector<ModelCorrelation> correlations;
     double coverage_probability = 0.95;
