@@ -157,6 +157,9 @@ private slots:
             << "unknown.model.json: outputs.Y, position 6: unknown name 'X3'";
         QTest::newRow("bad trials") << "ok.model.json" << model(R"({"Y": "X1 + X2"})")
                                     << QStringList{"--trials", "5"} << 2 << "--trials: at least";
+        QTest::newRow("too many trials")
+            << "ok3.model.json" << model(R"({"Y": "X1 + X2"})")
+            << QStringList{"--trials", "10000000000"} << 2 << "--trials: at most 200000000 trials";
         QTest::newRow("not a number")
             << "ok2.model.json" << model(R"({"Y": "X1 + X2"})") << QStringList{"--seed", "-1"} << 2
             << "--seed: expected a whole number";

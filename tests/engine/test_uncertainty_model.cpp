@@ -449,6 +449,9 @@ private slots:
             "trials: unknown field");
         row("too few trials", model_text(j("{'Y': 'X1'}"), normal, j(", 'mc': {'trials': 10}")),
             "mc.trials: at least 21 trials");
+        row("too many trials",
+            model_text(j("{'Y': 'X1', 'W': 'X2'}"), normal, j(", 'mc': {'trials': 200000000}")),
+            "mc.trials: at most 100000000 trials for 2 output(s)");
         row("coverage probability",
             model_text(j("{'Y': 'X1'}"), normal, j(", 'coverage_probability': 1.2")),
             "coverage_probability: must lie strictly between 0 and 1");

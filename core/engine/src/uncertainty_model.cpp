@@ -402,6 +402,18 @@ std::vector<ModelProblem> check_model(const UncertaintyModel& m) {
         add("mc.significant_digits", "must be 1 to 6 (JCGM 101 §7.9 uses 1 or 2)");
     if (m.mc.adaptive && m.mc.max_trials < 2 * 10'000)
         add("mc.max_trials", "must allow at least two blocks of 10⁴ trials");
+    // The Monte Carlo keeps every output value until the end (8 bytes per output and trial):
+    // a bound, so that a mistyped trial count is refused instead of exhausting the memory.
+    constexpr std::size_t max_values = 200'000'000; // 1.6 GB
+    const std::size_t limit = max_values / std::max<std::size_t>(1, m.outputs.size());
+    const std::string too_many = "at most " + std::to_string(limit) + " trials for " +
+                                 std::to_string(std::max<std::size_t>(1, m.outputs.size())) +
+                                 " output(s): the Monte Carlo keeps every value (8 bytes per "
+                                 "output and trial, 1.6 GB in all)";
+    if (!m.mc.adaptive && m.mc.trials > limit)
+        add("mc.trials", too_many);
+    if (m.mc.adaptive && m.mc.max_trials > limit)
+        add("mc.max_trials", too_many);
     return out;
 }
 
