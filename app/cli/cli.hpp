@@ -11,8 +11,10 @@
 #include <QStringList>
 #include <QTextStream>
 
+#include <cstdint>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
 namespace triaxcal::cli {
 
@@ -20,10 +22,10 @@ namespace triaxcal::cli {
 enum ExitCode : int { exit_success = 0, exit_work_failed = 1, exit_bad_input = 2 };
 
 struct Context {
-    QString command;      ///< e.g. "fit"
-    QStringList args;     ///< the command's own arguments (global options removed)
-    bool json = false;    ///< --json: machine-readable JSON on stdout
-    QString db_path;      ///< --db PATH (empty: the per-user default)
+    QString command;   ///< e.g. "fit"
+    QStringList args;  ///< the command's own arguments (global options removed)
+    bool json = false; ///< --json: machine-readable JSON on stdout
+    QString db_path;   ///< --db PATH (empty: the per-user default)
     QTextStream& out;
     QTextStream& err;
 };
@@ -45,6 +47,33 @@ std::optional<int> parse_command_line(Context& context, QCommandLineParser& pars
 /// A finite number from option `name`, or an error message naming the option.
 std::optional<double> number_option(const QCommandLineParser& parser, const QString& name,
                                     QString& error);
+
+/// A whole number of at least `minimum` from option `name` (std::int64_t or std::uint64_t, the
+/// whole range of either), or an error message naming the option.
+template <class Integer>
+std::optional<Integer> whole_number_option(const QCommandLineParser& parser, const QString& name,
+                                           Integer minimum, QString& error) {
+    static_assert(std::is_same_v<Integer, std::int64_t> || std::is_same_v<Integer, std::uint64_t>);
+    if (!parser.isSet(name)) {
+        return std::nullopt;
+    }
+    bool ok = false;
+    const QString text = parser.value(name);
+    Integer v = 0;
+    if constexpr (std::is_signed_v<Integer>) {
+        v = text.toLongLong(&ok);
+    } else {
+        v = text.toULongLong(&ok);
+    }
+    if (!ok || v < minimum) {
+        error = QStringLiteral("--%1: expected a whole number of at least %2, got '%3'")
+                    .arg(name)
+                    .arg(minimum)
+                    .arg(text);
+        return std::nullopt;
+    }
+    return v;
+}
 
 /// The database named by --db, or the per-user default (QStandardPaths::AppDataLocation
 /// /triaxcal.sqlite), created on first use with its folder.

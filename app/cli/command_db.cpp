@@ -358,25 +358,6 @@ QJsonObject entry_json(const store::AuditEntry& e) {
     };
 }
 
-/// A whole-number option of at least `minimum`, or an error message naming it.
-std::optional<std::int64_t> integer_option(const QCommandLineParser& parser, const QString& name,
-                                           std::int64_t minimum, QString& error) {
-    if (!parser.isSet(name)) {
-        return std::nullopt;
-    }
-    bool ok = false;
-    const QString text = parser.value(name);
-    const qlonglong v = text.toLongLong(&ok);
-    if (!ok || v < minimum) {
-        error = QStringLiteral("--%1: expected a whole number of at least %2, got '%3'")
-                    .arg(name)
-                    .arg(minimum)
-                    .arg(text);
-        return std::nullopt;
-    }
-    return v;
-}
-
 int run_audit(Context& context) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
@@ -405,9 +386,9 @@ int run_audit(Context& context) {
     if (parser.isSet(QStringLiteral("table"))) {
         filter.table_name = parser.value(QStringLiteral("table")).toStdString();
     }
-    filter.row_id = integer_option(parser, QStringLiteral("row"), 1, error);
-    filter.after_id = integer_option(parser, QStringLiteral("after"), 0, error);
-    const auto limit = integer_option(parser, QStringLiteral("limit"), 0, error);
+    filter.row_id = whole_number_option<std::int64_t>(parser, QStringLiteral("row"), 1, error);
+    filter.after_id = whole_number_option<std::int64_t>(parser, QStringLiteral("after"), 0, error);
+    const auto limit = whole_number_option<std::int64_t>(parser, QStringLiteral("limit"), 0, error);
     if (!error.isEmpty()) {
         return fail(context, exit_bad_input, error);
     }

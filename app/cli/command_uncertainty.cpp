@@ -12,29 +12,6 @@
 #include <limits>
 
 namespace triaxcal::cli {
-namespace {
-
-// A whole number option ≥ low, or an error message naming it.
-std::optional<std::uint64_t> count_option(const QCommandLineParser& parser, const QString& name,
-                                          std::uint64_t low, QString& error) {
-    if (!parser.isSet(name)) {
-        return std::nullopt;
-    }
-    bool ok = false;
-    const QString text = parser.value(name);
-    const qulonglong v = text.toULongLong(&ok);
-    if (!ok || v < low) {
-        error = QStringLiteral("--%1: expected a whole number ≥ %2, got '%3'")
-                    .arg(name)
-                    .arg(low)
-                    .arg(text);
-        return std::nullopt;
-    }
-    return v;
-}
-
-} // namespace
-
 int run_uncertainty(Context& context) {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
@@ -63,10 +40,11 @@ int run_uncertainty(Context& context) {
     }
     QString error;
     engine::EvaluateOptions options;
-    if (auto trials = count_option(parser, QStringLiteral("trials"), 1, error)) {
+    if (auto trials =
+            whole_number_option<std::uint64_t>(parser, QStringLiteral("trials"), 1, error)) {
         options.trials = static_cast<std::size_t>(*trials);
     }
-    options.seed = count_option(parser, QStringLiteral("seed"), 0, error);
+    options.seed = whole_number_option<std::uint64_t>(parser, QStringLiteral("seed"), 0, error);
     if (!error.isEmpty()) {
         return fail(context, exit_bad_input, error);
     }
