@@ -60,6 +60,7 @@ if(TRIAXCAL_BUILD_GUI)
     add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+include(TriaxcalPackaging)
 
 if(TRIAXCAL_BUILD_TESTS)
     enable_testing()

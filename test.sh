@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds every test with address and undefined-behaviour sanitizers
 # (Clang) and runs them all (ctest), replays the fuzz targets' seed corpora and fuzzes each
-# briefly (Clang, libFuzzer), then runs the benchmarks of a Release build (GCC: the compiler
-# run.sh uses, so both compilers build everything) briefly so their throughput is printed.
-# Exit status is non-zero when anything fails.
+# briefly (Clang, libFuzzer), builds the Debian package from a Release build (GCC: the compiler
+# run.sh uses, so both compilers build everything), unpacks it into a scratch root and checks
+# and runs it, with every command of the docs (ctest --preset package), runs ./run.sh as a
+# user without a display would, then the Release benchmarks briefly so their throughput is
+# printed. Exit status is non-zero when anything fails.
 #
 # While the sanitizer tests run, the Release and fuzz builds run beside them at the lowest CPU
 # priority (nice 19): they take only the CPU the tests leave idle (tests wait on processes,
@@ -26,7 +28,7 @@ echo "== Release and fuzz builds in the background (nice 19; log: $background_lo
 (
     set -e
     cmake --preset release
-    nice -n 19 cmake --build --preset release -j "$jobs" --target benchmarks
+    nice -n 19 cmake --build --preset release -j "$jobs" --target benchmarks package_contents
     cmake --preset fuzz -DTRIAXCAL_FUZZ_SECONDS="$fuzz_seconds"
     nice -n 19 cmake --build --preset fuzz -j "$jobs"
 ) > "$background_log" 2>&1 &
@@ -56,6 +58,16 @@ fi
 echo "== Fuzz targets (Clang, libFuzzer, address and undefined-behaviour sanitizers):" \
      "seed corpora replayed, then ${fuzz_seconds} s of fuzzing per target"
 ctest --preset fuzz -j "$jobs"
+
+echo "== The Debian package: built (CPack), unpacked (dpkg -x), checked and run; the docs' commands"
+ctest --preset package -j "$jobs"
+
+echo "== ./run.sh without a display (the headless demo on the Release build)"
+run_check=build/run-sh-check
+rm -rf "$run_check"
+env -u DISPLAY -u WAYLAND_DISPLAY TRIAXCAL_DB="$run_check/lab.sqlite" \
+    TRIAXCAL_DEMO_OUT="$run_check/demo" ./run.sh
+test -s "$run_check/demo/result.json"
 
 echo "== Benchmarks (Release; throughput only, nothing is asserted on time)"
 for bench in build/release/tests/bench/triaxcal_bench_*; do

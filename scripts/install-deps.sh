@@ -14,6 +14,7 @@ TRIAXCAL_PACKAGES=(
     clang libclang-rt-14-dev
     libxml2-dev libxmlsec1-dev libssl-dev libqrencode-dev
     fonts-dejavu-core xvfb xauth socat libxml2-utils xmlsec1 poppler-utils zbar-tools
+    dpkg-dev desktop-file-utils appstream groff-base qt6-translations-l10n
 )
 
 missing_packages() {

@@ -38,6 +38,11 @@ add_subdirectory(cli)
 if(TRIAXCAL_BUILD_GUI)
     add_subdirectory(gui)
 endif()
+# The package of sanitized programs is not what a laboratory installs: the package tests are
+# the Release tree's (ctest --preset package).
+if(NOT SANITIZE)
+    add_subdirectory(package)
+endif()
 if(TRIAXCAL_BUILD_BENCH)
     add_subdirectory(bench)
 endif()

@@ -81,14 +81,14 @@ QJsonObject status_json(const session::ReviewStatus& s) {
                                       {"role", to_qstring(store::to_string(sig.signer_role))},
                                       {"signed_at", to_qstring(sig.signed_at)}});
     }
-    QJsonObject out{{"stage", to_qstring(session::to_string(s.stage))},
-                    {"reason", to_qstring(s.reason)},
-                    {"draft", s.draft ? QJsonValue(to_qstring(s.draft->number)) : QJsonValue()},
-                    {"issued", s.issued ? QJsonValue(to_qstring(s.issued->number)) : QJsonValue()},
-                    {"body_sha256", to_qstring(s.body_sha256)},
-                    {"next", s.next ? QJsonValue(to_qstring(store::to_string(*s.next)))
-                                    : QJsonValue()},
-                    {"signatures", signatures}};
+    QJsonObject out{
+        {"stage", to_qstring(session::to_string(s.stage))},
+        {"reason", to_qstring(s.reason)},
+        {"draft", s.draft ? QJsonValue(to_qstring(s.draft->number)) : QJsonValue()},
+        {"issued", s.issued ? QJsonValue(to_qstring(s.issued->number)) : QJsonValue()},
+        {"body_sha256", to_qstring(s.body_sha256)},
+        {"next", s.next ? QJsonValue(to_qstring(store::to_string(*s.next))) : QJsonValue()},
+        {"signatures", signatures}};
     return out;
 }
 
@@ -112,9 +112,8 @@ int print_status(Context& context, store::Database& db, std::int64_t session_id)
         context.out << "issued: " << to_qstring(status->issued->number) << '\n';
     }
     for (const store::Signature& s : status->signatures) {
-        context.out << to_qstring(store::to_string(s.meaning)) << ": "
-                    << to_qstring(s.signer_name) << " ("
-                    << to_qstring(store::to_string(s.signer_role)) << "), "
+        context.out << to_qstring(store::to_string(s.meaning)) << ": " << to_qstring(s.signer_name)
+                    << " (" << to_qstring(store::to_string(s.signer_role)) << "), "
                     << to_qstring(s.signed_at) << '\n';
     }
     context.out.flush();
@@ -125,7 +124,7 @@ int print_status(Context& context, store::Database& db, std::int64_t session_id)
 
 int run_certificate(Context& context) {
     QCommandLineParser parser;
-    parser.setApplicationDescription(QString::fromLatin1(usage));
+    parser.setApplicationDescription(QString::fromUtf8(usage));
     parser.addPositionalArgument(QStringLiteral("action"),
                                  QStringLiteral("status, prepare, sign, issue, export or key"));
     const auto opt = [&parser](const char* name, const char* help, const char* value = nullptr) {
@@ -152,7 +151,7 @@ int run_certificate(Context& context) {
     }
     const QStringList args = parser.positionalArguments();
     if (args.isEmpty()) {
-        return fail(context, exit_bad_input, QString::fromLatin1(usage));
+        return fail(context, exit_bad_input, QString::fromUtf8(usage));
     }
     const QString action = args.front();
     auto db = open_database(context);
@@ -209,7 +208,7 @@ int run_certificate(Context& context) {
         return exit_success;
     }
     if (args.size() != 2) {
-        return fail(context, exit_bad_input, QString::fromLatin1(usage));
+        return fail(context, exit_bad_input, QString::fromUtf8(usage));
     }
     auto session_id = find_session_id(*db, args[1]);
     if (!session_id) {
@@ -221,7 +220,8 @@ int run_certificate(Context& context) {
     if (action == QLatin1String("prepare")) {
         auto by = find_user_named(*db, need("by").value_or(QString()));
         if (!by) {
-            return fail(context, exit_bad_input, QStringLiteral("--by: ") + to_qstring(by.error().message));
+            return fail(context, exit_bad_input,
+                        QStringLiteral("--by: ") + to_qstring(by.error().message));
         }
         session::DraftRequest request;
         request.session_id = *session_id;
@@ -235,8 +235,9 @@ int run_certificate(Context& context) {
         if (auto number = need("supersedes")) {
             auto old = store::find_certificate(*db, number->toStdString());
             if (!old || !*old) {
-                return fail(context, exit_bad_input,
-                            QStringLiteral("--supersedes: there is no certificate %1").arg(*number));
+                return fail(
+                    context, exit_bad_input,
+                    QStringLiteral("--supersedes: there is no certificate %1").arg(*number));
             }
             request.supersedes_id = (*old)->id;
             request.reissue_reason = need("reason").value_or(QString()).toStdString();
@@ -248,10 +249,11 @@ int run_certificate(Context& context) {
         return print_status(context, *db, *session_id);
     }
     if (action == QLatin1String("sign")) {
-        auto meaning = store::parse_signature_meaning(need("meaning").value_or(QString()).toStdString());
+        auto meaning =
+            store::parse_signature_meaning(need("meaning").value_or(QString()).toStdString());
         if (!meaning) {
-            return fail(context, exit_bad_input, QStringLiteral("--meaning: ") +
-                                                     to_qstring(meaning.error().message));
+            return fail(context, exit_bad_input,
+                        QStringLiteral("--meaning: ") + to_qstring(meaning.error().message));
         }
         const auto user = need("user");
         if (!user) {
@@ -259,11 +261,10 @@ int run_certificate(Context& context) {
         }
         std::string password;
         std::getline(std::cin, password);
-        auto signature = session::sign(
-            *db,
-            {*session_id, *meaning, user->toStdString(),
-             need("comment").value_or(QString()).toStdString()},
-            password, QDateTime::currentDateTimeUtc());
+        auto signature = session::sign(*db,
+                                       {*session_id, *meaning, user->toStdString(),
+                                        need("comment").value_or(QString()).toStdString()},
+                                       password, QDateTime::currentDateTimeUtc());
         if (!signature) {
             return fail(context, exit_work_failed, to_qstring(signature.error().message));
         }
@@ -272,7 +273,8 @@ int run_certificate(Context& context) {
     if (action == QLatin1String("issue")) {
         auto by = find_user_named(*db, need("by").value_or(QString()));
         if (!by) {
-            return fail(context, exit_bad_input, QStringLiteral("--by: ") + to_qstring(by.error().message));
+            return fail(context, exit_bad_input,
+                        QStringLiteral("--by: ") + to_qstring(by.error().message));
         }
         auto key = session::laboratory_key(*db);
         if (!key) {
@@ -298,7 +300,7 @@ int run_certificate(Context& context) {
         return exit_success;
     }
     return fail(context, exit_bad_input,
-                QStringLiteral("unknown action '%1'\n").arg(action) + QString::fromLatin1(usage));
+                QStringLiteral("unknown action '%1'\n").arg(action) + QString::fromUtf8(usage));
 }
 
 } // namespace triaxcal::cli

@@ -55,7 +55,7 @@ std::optional<Options> parse_options(QCommandLineParser& p, QTextStream& err) {
                          const char* def = nullptr) {
         QCommandLineOption o(QString::fromLatin1(name), QString::fromUtf8(help));
         if (value != nullptr) {
-            o.setValueName(QString::fromLatin1(value));
+            o.setValueName(QString::fromUtf8(value));
         }
         if (def != nullptr) {
             o.setDefaultValue(QString::fromLatin1(def));
