@@ -2,6 +2,44 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT">
 <context>
+    <name>main</name>
+    <message>
+        <location filename="../app/gui/main.cpp" line="+59"/>
+        <source>Calibration of 3-axis accelerometers on a vibration exciter.</source>
+        <translation>Taratura di accelerometri triassiali su eccitatore di vibrazioni.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>The database file.</source>
+        <translation>Il file del database.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Offer the short sweep (4 frequencies) first.</source>
+        <translation>Proponi prima la scansione breve (4 frequenze).</translation>
+    </message>
+    <message>
+        <location line="+49"/>
+        <location line="+9"/>
+        <source>TriaxCal</source>
+        <translation>TriaxCal</translation>
+    </message>
+    <message>
+        <location line="-8"/>
+        <source>The database %1 cannot be opened:
+%2</source>
+        <translation>Impossibile aprire il database %1:
+%2</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The saved bench cannot be used, so the simulated rig is used instead; correct it under Settings.
+%1</source>
+        <translation>Il banco salvato non si può usare, quindi si usa il banco simulato; correggilo in Impostazioni.
+%1</translation>
+    </message>
+</context>
+<context>
     <name>triaxcal::ui::AimView</name>
     <message>
         <location filename="../ui/src/aim_view.cpp" line="+53"/>
@@ -181,12 +219,12 @@
     </message>
     <message>
         <location line="+5"/>
-        <location line="+323"/>
+        <location line="+324"/>
         <source>Preparing…</source>
         <translation>Preparazione…</translation>
     </message>
     <message>
-        <location line="-320"/>
+        <location line="-321"/>
         <source>&amp;Done, continue</source>
         <translation>&amp;Fatto, continua</translation>
     </message>
@@ -266,7 +304,7 @@
         <translation>Elaborazione a %1 Hz (%2 di %3)…</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>With real instruments, choose a device and a reference sensor entered under Devices and customers and Reference sensors.</source>
         <translation>Con strumenti reali, scegliere un dispositivo e un sensore di riferimento inseriti in Dispositivi e clienti e in Sensori di riferimento.</translation>
     </message>
@@ -372,8 +410,8 @@
     </message>
     <message>
         <location line="+4"/>
-        <source>&lt;b&gt;The calibration is paused.&lt;/b&gt; %1 Everything measured so far is kept; continue when ready.</source>
-        <translation>&lt;b&gt;La taratura è in pausa.&lt;/b&gt; %1 Tutte le misure eseguite finora sono conservate; riprendi quando tutto è pronto.</translation>
+        <source>&lt;b&gt;The calibration is paused&lt;/b&gt; (%1). Everything measured so far is kept; continue when ready.</source>
+        <translation>&lt;b&gt;La taratura è in pausa&lt;/b&gt; (%1). Tutte le misure eseguite finora sono conservate; riprendi quando tutto è pronto.</translation>
     </message>
     <message>
         <location line="+5"/>
@@ -1062,14 +1100,78 @@
     </message>
 </context>
 <context>
+    <name>triaxcal::ui::GuideViewer</name>
+    <message>
+        <location filename="../ui/src/guide_viewer.cpp" line="+150"/>
+        <source>Metrologist&apos;s guide</source>
+        <translation>Guida del metrologo</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Administrator&apos;s guide</source>
+        <translation>Guida dell’amministratore</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Operator&apos;s guide</source>
+        <translation>Guida dell’operatore</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>&lt;h2&gt;The guide is not here&lt;/h2&gt;&lt;p&gt;%1 was not found in any of the folders where TriaxCal looks for its guides:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;The Debian package installs them in /usr/share/triaxcal/docs; the environment variable TRIAXCAL_DOCS_DIR names another folder.&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;La guida non è qui&lt;/h2&gt;&lt;p&gt;%1 non si trova in nessuna delle cartelle in cui TriaxCal cerca le sue guide:&lt;/p&gt;&lt;ul&gt;%2&lt;/ul&gt;&lt;p&gt;Il pacchetto Debian le installa in /usr/share/triaxcal/docs; la variabile d’ambiente TRIAXCAL_DOCS_DIR indica un’altra cartella.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <location line="+15"/>
+        <source>%1 cannot be opened on this computer.</source>
+        <translation>Impossibile aprire %1 su questo computer.</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>The link leads to %1, which is not there.</source>
+        <translation>Il collegamento porta a %1, che non esiste.</translation>
+    </message>
+    <message>
+        <location line="+42"/>
+        <source>Guide not found</source>
+        <translation>Guida non trovata</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1 — TriaxCal</source>
+        <translation>%1 — TriaxCal</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Back</source>
+        <translation>Indietro</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The page shown before (%1)</source>
+        <translation>La pagina mostrata prima (%1)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Forward</source>
+        <translation>Avanti</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The page shown next (%1)</source>
+        <translation>La pagina mostrata dopo (%1)</translation>
+    </message>
+</context>
+<context>
     <name>triaxcal::ui::HomePage</name>
     <message>
-        <location filename="../ui/src/home_page.cpp" line="+44"/>
+        <location filename="../ui/src/home_page.cpp" line="+48"/>
         <source>&amp;New calibration</source>
         <translation>&amp;Nuova taratura</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+7"/>
         <source>Continue</source>
         <translation>Da riprendere</translation>
     </message>
@@ -1094,7 +1196,7 @@
         <translation>&lt;h2&gt;Ti diamo il benvenuto&lt;/h2&gt;</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>Continue the calibration of %1, %2 of %3 points done</source>
         <translation>Riprendi la taratura di %1, eseguiti %2 punti su %3</translation>
     </message>
@@ -1127,9 +1229,14 @@
         </translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+12"/>
         <source>Plane %1 has no characterisation: it is characterised before its first calibration.</source>
         <translation>Il piano %1 non ha ancora una caratterizzazione: verrà caratterizzato prima di essere usato per la prima taratura.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Plane %1 has no characterisation: characterise it under Planes before a calibration uses it.</source>
+        <translation>Il piano %1 non ha ancora una caratterizzazione: caratterizzalo in Piani prima che una taratura lo usi.</translation>
     </message>
     <message>
         <location line="+7"/>
@@ -1140,6 +1247,229 @@
         <location line="+5"/>
         <source>Nothing needs attention.</source>
         <translation>Nessun elemento richiede attenzione.</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>exciter</source>
+        <translation>eccitatore</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>DAQ</source>
+        <translation>DAQ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>vibrometer</source>
+        <translation>vibrometro</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>MEMS board</source>
+        <translation>scheda MEMS</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>planes and mounting</source>
+        <translation>piani e montaggio</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Getting started</source>
+        <translation>Per iniziare</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>What a new laboratory does before its first calibration. This list disappears once a calibration has been completed.</source>
+        <translation>Che cosa fa un nuovo laboratorio prima della sua prima taratura. Questo elenco scompare quando una taratura è stata completata.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>The bench</source>
+        <translation>Il banco di misura</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Settings</source>
+        <translation>Impostazioni</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A reference sensor</source>
+        <translation>Un sensore di riferimento</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Reference sensors</source>
+        <translation>Sensori di riferimento</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Operators and metrologists</source>
+        <translation>Operatori e metrologi</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Users</source>
+        <translation>Utenti</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The device and its customer</source>
+        <translation>Il dispositivo e il suo cliente</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Devices and customers</source>
+        <translation>Dispositivi e clienti</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The first calibration</source>
+        <translation>La prima taratura</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Calibrate</source>
+        <translation>Taratura</translation>
+    </message>
+    <message>
+        <location line="+35"/>
+        <source>✓ Done</source>
+        <translation>✓ Fatto</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>To do</source>
+        <translation>Da fare</translation>
+    </message>
+    <message>
+        <location line="+24"/>
+        <source>A metrologist or an administrator does this; you are signed in as an operator.</source>
+        <translation>Se ne occupa un metrologo o un amministratore; hai eseguito l’accesso come operatore.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>The saved bench cannot be read (%1): correct it under Settings.</source>
+        <translation>Il banco di misura salvato non è leggibile (%1): correggilo in Impostazioni.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>The simulated rig is in use: it is the default until the instruments are configured under Settings. Calibrations on it are demonstrations.</source>
+        <translation>È in uso il banco simulato: è quello predefinito finché gli strumenti non vengono configurati in Impostazioni. Le tarature eseguite su di esso sono dimostrazioni.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Configured: %1.</source>
+        <translation>Configurati: %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Still simulated: %1.</source>
+        <translation>Ancora simulati: %1.</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1 %2, certificate %3, valid until %4.</source>
+        <translation>%1 %2, certificato %3, valido fino al %4.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>No reference sensor has a valid calibration certificate: enter its new certificate (the sensitivity table) under Reference sensors.</source>
+        <translation>Nessun sensore di riferimento ha un certificato di taratura valido: inserisci il nuovo certificato (la tabella delle sensibilità) in Sensori di riferimento.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Enter the reference accelerometer and its calibration certificate (the sensitivity table) under Reference sensors.</source>
+        <translation>Inserisci l’accelerometro di riferimento e il suo certificato di taratura (la tabella delle sensibilità) in Sensori di riferimento.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>On the simulated rig, the first calibration enters the simulated reference if there is none.</source>
+        <translation>Con il banco simulato, se non ce n’è nessuno, la prima taratura inserisce il sensore di riferimento simulato.</translation>
+    </message>
+    <message>
+        <location line="+29"/>
+        <source>Operators: %1; metrologists: %2.</source>
+        <translation>Operatori: %1; metrologi: %2.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Add at least one operator, who runs the calibrations, and one metrologist, who reviews and approves them, besides the administrator.</source>
+        <translation>Oltre all’amministratore, aggiungi almeno un operatore, che esegue le tarature, e un metrologo, che le riesamina e le approva.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>An operator is missing.</source>
+        <translation>Manca un operatore.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A metrologist is missing.</source>
+        <translation>Manca un metrologo.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Ask an administrator to add them.</source>
+        <translation>Chiedi a un amministratore di aggiungerli.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ask the administrator (%1) to add them.</source>
+        <translation>Chiedi all’amministratore (%1) di aggiungerli.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>the laboratory&apos;s own</source>
+        <translation>di proprietà del laboratorio</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>customer %1</source>
+        <translation>cliente %1</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 %2 %3 (%4).</source>
+        <translation>%1 %2 %3 (%4).</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+5"/>
+        <source>%n device(s) in all.</source>
+        <translation>
+            <numerusform>%n dispositivo in tutto.</numerusform>
+            <numerusform>%n dispositivi in tutto.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Enter the accelerometer to calibrate under Devices and customers, with its customer unless it is the laboratory&apos;s own.</source>
+        <translation>Inserisci l’accelerometro da tarare in Dispositivi e clienti, con il suo cliente, a meno che non sia di proprietà del laboratorio.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>On the simulated rig, the first calibration enters the simulated MEMS if there is none.</source>
+        <translation>Con il banco simulato, se non ce n’è nessuno, la prima taratura inserisce il MEMS simulato.</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Under Calibrate, choose the device, the reference sensor and the plan, then follow the prompts. The planes are characterised with the laser vibrometer during the calibration when they need it.</source>
+        <translation>In Taratura, scegli il dispositivo, il sensore di riferimento e il piano di taratura, poi segui le istruzioni. I piani inclinati vengono caratterizzati con il vibrometro laser durante la taratura, quando serve.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>First characterise each plane the plan uses under Planes (the laser vibrometer along x′, y′, z′); then, under Calibrate, choose the device, the reference sensor and the plan, and follow the prompts.</source>
+        <translation>Prima caratterizza in Piani ogni piano inclinato usato dal piano di taratura (il vibrometro laser lungo x′, y′, z′); poi, in Taratura, scegli il dispositivo, il sensore di riferimento e il piano di taratura, e segui le istruzioni.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>A calibration has been started: continue it from the list below.</source>
+        <translation>Una taratura è stata avviata: riprendila dall’elenco qui sotto.</translation>
     </message>
 </context>
 <context>
@@ -1219,7 +1549,7 @@
 <context>
     <name>triaxcal::ui::MainWindow</name>
     <message>
-        <location filename="../ui/src/main_window.cpp" line="+45"/>
+        <location filename="../ui/src/main_window.cpp" line="+75"/>
         <source>TriaxCal</source>
         <translation>TriaxCal</translation>
     </message>
@@ -1274,7 +1604,7 @@
         <translation>Calcolo dell’incertezza</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>&amp;Session</source>
         <translation>&amp;Sessione</translation>
     </message>
@@ -1289,7 +1619,7 @@
         <translation>&amp;Esci</translation>
     </message>
     <message>
-        <location line="+55"/>
+        <location line="+60"/>
         <source>The language changes when the measurement running now has ended.</source>
         <translation>La lingua cambierà al termine della misura in corso.</translation>
     </message>
@@ -1299,7 +1629,42 @@
         <translation>La lingua cambierà al termine del calcolo dell’incertezza in corso.</translation>
     </message>
     <message>
-        <location line="+45"/>
+        <location line="+28"/>
+        <source>&amp;Help</source>
+        <translation>&amp;Aiuto</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Operator&apos;s guide</source>
+        <translation>Guida dell’&amp;operatore</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>&amp;Metrologist&apos;s guide</source>
+        <translation>Guida del &amp;metrologo</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Administrator&apos;s guide</source>
+        <translation>Guida dell’&amp;amministratore</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>A&amp;bout TriaxCal</source>
+        <translation>&amp;Informazioni su TriaxCal</translation>
+    </message>
+    <message>
+        <location line="+41"/>
+        <source>About TriaxCal</source>
+        <translation>Informazioni su TriaxCal</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&lt;h3&gt;TriaxCal %1&lt;/h3&gt;&lt;p&gt;Calibration of 3-axis accelerometers, above all low-cost digital MEMS, on a single-axis vibration exciter: inclined planes turn one vertical vibration into excitation of all three axes at once, and the main and transverse sensitivities are found with their GUM and Monte Carlo uncertainties.&lt;/p&gt;&lt;p&gt;The method is INRiM&apos;s (Istituto Nazionale di Ricerca Metrologica): Prato, Mazzoleni, Schiavi, ACTA IMEKO 9(5) 2020; Metrologia 57 (2020) 035013.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;TriaxCal %1&lt;/h3&gt;&lt;p&gt;Taratura di accelerometri triassiali, soprattutto MEMS digitali a basso costo, su un eccitatore di vibrazioni monoassiale: i piani inclinati trasformano un’unica vibrazione verticale in un’eccitazione simultanea dei tre assi, e le sensibilità principali e trasversali vengono determinate con le loro incertezze secondo la GUM e con il metodo Monte Carlo.&lt;/p&gt;&lt;p&gt;Il metodo è quello dell’INRiM (Istituto Nazionale di Ricerca Metrologica): Prato, Mazzoleni, Schiavi, ACTA IMEKO 9(5) 2020; Metrologia 57 (2020) 035013.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+33"/>
         <source>Signed in as %1 (%2)</source>
         <translation>Accesso eseguito come %1 (%2)</translation>
     </message>

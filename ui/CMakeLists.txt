@@ -11,6 +11,10 @@ add_library(triaxcal_ui STATIC
     include/triaxcal/ui/language.hpp
     src/language.cpp
     src/settings_page.cpp
+    # The user guides (docs/*-guide.md) in the Help menu's window
+    include/triaxcal/ui/guides.hpp
+    src/guides.cpp
+    src/guide_viewer.cpp
     # Sign-in, first start, users and the audit trail of a record
     src/sign_in_page.cpp
     src/first_start_page.cpp
@@ -57,8 +61,21 @@ target_include_directories(triaxcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(triaxcal_ui PUBLIC triaxcal_session Qt6::Widgets
     PRIVATE Qt6::PrintSupport Qt6::Charts Qt6::Svg Qt6::PdfWidgets Qt6::SerialPort QCustomPlotQt6::QCustomPlotQt6)
 triaxcal_warnings(triaxcal_ui)
+# The guides are looked for in TRIAXCAL_DOCS_DIR, <bin>/../share/triaxcal/docs (installed), then
+# the source tree's docs (a build tree; guides.hpp). The version is the About box's.
+target_compile_definitions(triaxcal_ui PRIVATE
+    TRIAXCAL_SOURCE_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs" TRIAXCAL_VERSION="${PROJECT_VERSION}")
+
+# The application's icon as :/triaxcal/org.triaxcal.TriaxCal.svg (main_window.hpp). On a static
+# library qt_add_resources makes an object library that is linked into every executable using
+# triaxcal_ui, so the resource registers itself at start without Q_INIT_RESOURCE.
+qt_add_resources(triaxcal_ui "ui_icons" PREFIX "/triaxcal" BASE ${PROJECT_SOURCE_DIR}/packaging
+    FILES ${PROJECT_SOURCE_DIR}/packaging/org.triaxcal.TriaxCal.svg)
 
 # English is the source; translations/triaxcal_<code>.ts become :/i18n/triaxcal_<code>.qm
-# (language.hpp). `cmake --build … --target update_translations` runs lupdate over the sources.
+# (language.hpp). `cmake --build … --target update_translations` runs lupdate over the sources:
+# triaxcal_ui's and the desktop application's main.cpp (its options and start-up messages).
+get_target_property(_ui_sources triaxcal_ui SOURCES)
 qt_add_translations(triaxcal_ui TS_FILES ${PROJECT_SOURCE_DIR}/translations/triaxcal_it.ts
+    SOURCES ${_ui_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
     LUPDATE_OPTIONS -no-obsolete -locations relative)

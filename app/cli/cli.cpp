@@ -3,7 +3,6 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QJsonDocument>
-#include <QStandardPaths>
 
 #include <cmath>
 
@@ -26,8 +25,7 @@ std::optional<int> parse_command_line(Context& context, QCommandLineParser& pars
     QStringList argv{QStringLiteral("triaxcal-cli %1").arg(context.command)};
     argv += context.args;
     if (!parser.parse(argv)) {
-        return fail(context, exit_bad_input,
-                    parser.errorText() + QStringLiteral(" (see --help)"));
+        return fail(context, exit_bad_input, parser.errorText() + QStringLiteral(" (see --help)"));
     }
     if (parser.isSet(help)) {
         context.out << parser.helpText();
@@ -56,8 +54,7 @@ QString database_path(const Context& context) {
     if (!context.db_path.isEmpty()) {
         return context.db_path;
     }
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
-           QStringLiteral("/triaxcal.sqlite");
+    return store::default_database_path();
 }
 
 Result<store::Database> open_database(const Context& context) {

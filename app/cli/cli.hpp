@@ -75,8 +75,8 @@ std::optional<Integer> whole_number_option(const QCommandLineParser& parser, con
     return v;
 }
 
-/// The database named by --db, or the per-user default (QStandardPaths::AppDataLocation
-/// /triaxcal.sqlite), created on first use with its folder.
+/// The database named by --db, or the per-user default (store::default_database_path(), the
+/// one the desktop application opens too), created on first use with its folder.
 Result<store::Database> open_database(const Context& context);
 /// The path open_database() opens.
 QString database_path(const Context& context);

@@ -1,7 +1,8 @@
-// triaxcal: the desktop application. Opens the laboratory's database (--db, or triaxcal.sqlite
-// in the user's application data folder), uses the rig configuration stored in it (the
-// simulated rig when there is none) and shows the main window. On the simulated bench it also
-// gives the laboratory its certificate signing key on first start (lab_identity.hpp).
+// triaxcal: the desktop application. Opens the laboratory's database (--db, or the per-user
+// default that triaxcal-cli opens too: store::default_database_path()), uses the rig configuration
+// stored in it (the simulated rig when there is none) and shows the main window. On the simulated
+// bench it also gives the laboratory its certificate signing key on first start (lab_identity.hpp).
+// The window icon is the one built into triaxcal_ui (packaging/org.triaxcal.TriaxCal.svg).
 #include <triaxcal/session/lab_identity.hpp>
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/laboratory.hpp>
@@ -11,10 +12,8 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QDir>
 #include <QLoggingCategory>
 #include <QMessageBox>
-#include <QStandardPaths>
 
 #include <memory>
 
@@ -50,34 +49,67 @@ bool ensure_simulated_laboratory_key(triaxcal::ui::AppContext& context) {
     return true; // tried once
 }
 
+void name_the_application() {
+    QCoreApplication::setApplicationName(QStringLiteral("TriaxCal"));
+    QCoreApplication::setOrganizationName(QStringLiteral("TriaxCal"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));
+}
+
+void describe_options(QCommandLineParser& parser) {
+    parser.setApplicationDescription(QCoreApplication::translate(
+        "main", "Calibration of 3-axis accelerometers on a vibration exciter."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption({QStringLiteral("db"),
+                      QCoreApplication::translate("main", "The database file."),
+                      QStringLiteral("FILE")});
+    parser.addOption(
+        {QStringLiteral("short-sweep"),
+         QCoreApplication::translate("main", "Offer the short sweep (4 frequencies) first.")});
+}
+
+/// --help and --version answer without a window system (over ssh, in a script, on a server
+/// where only triaxcal-cli is used): a QApplication would need a display first.
+bool only_help_or_version(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if (a == "-h" || a == "--help" || a == "-?" || a == "--help-all" || a == "-v" ||
+            a == "--version") {
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    if (only_help_or_version(argc, argv)) {
+        QCoreApplication app(argc, argv);
+        name_the_application();
+        triaxcal::ui::use_language(triaxcal::ui::chosen_language());
+        QCommandLineParser parser;
+        describe_options(parser);
+        parser.process(app); // prints and exits
+        return 0;
+    }
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("TriaxCal"));
-    QApplication::setOrganizationName(QStringLiteral("TriaxCal"));
-    QApplication::setApplicationVersion(QStringLiteral(TRIAXCAL_VERSION));
+    name_the_application();
+    // The desktop's name for the running program (packaging/org.triaxcal.TriaxCal.desktop) and
+    // its icon, for every window (the taskbar, Wayland's window list).
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.triaxcal.TriaxCal"));
+    QApplication::setWindowIcon(triaxcal::ui::application_icon());
 
     // The language chosen in Settings (or the system's), before any window is made.
     triaxcal::ui::use_language(triaxcal::ui::chosen_language());
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QApplication::translate(
-        "main", "Calibration of 3-axis accelerometers on a vibration exciter."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    parser.addOption({QStringLiteral("db"), QApplication::translate("main", "The database file."),
-                      QStringLiteral("FILE")});
-    parser.addOption(
-        {QStringLiteral("short-sweep"),
-         QApplication::translate("main", "Offer the short sweep (4 frequencies) first.")});
+    describe_options(parser);
     parser.process(app);
 
     QString path = parser.value(QStringLiteral("db"));
     if (path.isEmpty()) {
-        const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-        QDir().mkpath(folder);
-        path = folder + QStringLiteral("/triaxcal.sqlite");
+        path = triaxcal::store::default_database_path(); // Database::open makes its folder
     }
     auto db = triaxcal::store::Database::open(path);
     if (!db) {

@@ -225,6 +225,7 @@ private slots:
     void audit_values_are_never_rounded();
     void a_missing_database_is_not_created_data();
     void a_missing_database_is_not_created();
+    void without_db_the_shared_default_is_used();
 };
 
 void TestCliDb::a_healthy_database_passes() {
@@ -667,6 +668,29 @@ void TestCliDb::a_missing_database_is_not_created() {
     QVERIFY(!QFileInfo::exists(missing));
     QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("nowhere"))));
     QVERIFY(!QFileInfo::exists(dir.filePath(QStringLiteral("copy.db"))));
+}
+
+// Without --db the CLI opens the per-user default, the same file the desktop application
+// opens (store::default_database_path(): <XDG_DATA_HOME>/TriaxCal/triaxcal.sqlite), created on
+// first use.
+void TestCliDb::without_db_the_shared_default_is_used() {
+    QTemporaryDir home;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert(QStringLiteral("HOME"), home.path());
+    env.insert(QStringLiteral("XDG_DATA_HOME"), home.filePath(QStringLiteral("data")));
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(TRIAXCAL_CLI), {QStringLiteral("certificate"), QStringLiteral("key")});
+    QVERIFY(p.waitForFinished(120000));
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    QCOMPARE(p.exitCode(), 1); // a new laboratory has no signing key yet
+    QVERIFY2(err.contains(QStringLiteral("no signing key yet")), qPrintable(err));
+    const QString expected = home.filePath(QStringLiteral("data/TriaxCal/triaxcal.sqlite"));
+    QVERIFY2(QFileInfo::exists(expected), qPrintable(err));
+
+    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
+    QCOMPARE(store::default_database_path(), expected);
+    qunsetenv("XDG_DATA_HOME");
 }
 
 QTEST_GUILESS_MAIN(TestCliDb)

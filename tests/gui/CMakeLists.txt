@@ -53,6 +53,11 @@ target_compile_definitions(test_gui_workbench PRIVATE TRIAXCAL_PDFTOTEXT="${PDFT
 triaxcal_add_test(NAME test_gui_workbench_budget SOURCES test_gui_workbench_budget.cpp
     LIBS triaxcal_ui Qt6::Widgets LABELS gui)
 target_include_directories(test_gui_workbench_budget PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
+# The first run (issue 8): Home's Getting started checklist, the Help menu's guides (written by
+# the test into a folder named by TRIAXCAL_DOCS_DIR), F1 by role, the About box, the window icon.
+triaxcal_add_test(NAME test_gui_first_run SOURCES test_gui_first_run.cpp
+    LIBS triaxcal_ui Qt6::Widgets LABELS gui)
+target_include_directories(test_gui_first_run PRIVATE ${PROJECT_SOURCE_DIR}/ui/src)
 # The long tests start first (ctest -j orders by COST; a fresh clone has no cost data), so they
 # overlap with the short ones instead of ending alone.
 set_tests_properties(test_gui_screenshots test_gui_calibration PROPERTIES COST 100)

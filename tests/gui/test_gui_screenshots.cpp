@@ -3,14 +3,17 @@
 // the calibration wizard's setup and its sweep (a mounting prompt, progress and the live plots
 // fed with recorded points), the results (sensitivities, matrix, budget), reference sensors,
 // devices, users and settings, the uncertainty workbench (its example model and its results,
-// and the calibration budget defaults), and the review of the demo calibration (its certificate draft in
-// the PDF view, signed by its operator, awaiting a metrologist's review). Italian ones end in _it.
+// and the calibration budget defaults), and the review of the demo calibration (its certificate
+// draft in the PDF view, signed by its operator, awaiting a metrologist's review); and the first
+// run: Home of a new laboratory with its Getting started checklist, and the guides' window (Help)
+// on docs/operator-guide.md (any docs/*.md while that is not written). Italian ones end in _it.
 // They are written to TRIAXCAL_SCREENSHOT_DIR (default: screenshots/ in the working directory);
 // scripts/update-screenshots.sh copies them to docs/screenshots. Each must be a real picture:
 // the window's size and more than a few hundred colours (text, plots), not an empty frame.
 #include "calibrate_page.hpp"
-#include "planes_page.hpp"
 #include "calibration_runner.hpp"
+#include "guide_viewer.hpp"
+#include "planes_page.hpp"
 #include "results_page.hpp"
 #include "review_certificate.hpp"
 #include "review_page.hpp"
@@ -22,28 +25,29 @@
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/points.hpp>
+#include <triaxcal/ui/guides.hpp>
 #include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
 #include <QApplication>
-#include <QPalette>
-#include <qcustomplot.h>
 #include <QDir>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QMenu>
 #include <QMenuBar>
-#include <QListWidget>
+#include <QPalette>
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSet>
 #include <QSpinBox>
 #include <QStackedWidget>
 #include <QTabWidget>
-#include <QToolButton>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
+#include <qcustomplot.h>
 
 using namespace triaxcal;
 
@@ -101,6 +105,7 @@ QPalette dark_palette() {
     p.setColor(QPalette::Mid, QColor(0x60, 0x60, 0x60));
     p.setColor(QPalette::Highlight, QColor(0x3d, 0x8e, 0xe0));
     p.setColor(QPalette::HighlightedText, Qt::white);
+    p.setColor(QPalette::Link, QColor(0x6c, 0xb4, 0xff)); // the guides' links
     p.setColor(QPalette::ToolTipBase, window);
     p.setColor(QPalette::ToolTipText, text);
     return p;
@@ -110,6 +115,53 @@ QPalette dark_palette() {
 
 class TestGuiScreenshots : public QObject {
     Q_OBJECT
+
+    /// A new laboratory (only its administrator): Home with Getting started, then the guides'
+    /// window from the Help menu.
+    void first_run() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("new.sqlite"));
+        auto db = store::Database::open(path);
+        QVERIFY(db);
+        store::Laboratory lab;
+        lab.name = "Vibration laboratory";
+        auto admin = session::create_first_administrator(*db, lab, "ada", "Ada Rossi",
+                                                         "correct horse battery");
+        QVERIFY2(admin, admin ? "" : admin.error().message.c_str());
+        ui::AppContext context(*db, path, rig::RigConfig{});
+        ui::MainWindow window(context);
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* user = window.findChild<QLineEdit*>(QStringLiteral("signInUsername"));
+        auto* password = window.findChild<QLineEdit*>(QStringLiteral("signInPassword"));
+        QVERIFY(user && password);
+        QTest::keyClicks(user, QStringLiteral("ada"));
+        QTest::keyClicks(password, QStringLiteral("correct horse battery"));
+        QTest::keyClick(password, Qt::Key_Return);
+        QTRY_VERIFY_WITH_TIMEOUT(context.user().has_value(), 30000);
+        auto* getting_started = window.findChild<QWidget*>(QStringLiteral("gettingStartedBox"));
+        QVERIFY(getting_started && getting_started->isVisible());
+        shoot(window, QStringLiteral("home_first_run"));
+
+        window.show_guide(ui::Guide::operator_guide);
+        ui::GuideViewer* viewer = window.guide_viewer();
+        QVERIFY(viewer);
+        if (viewer->showing_missing()) {
+            // docs/operator-guide.md not written yet: another page of the docs folder.
+            for (const QString& folder : ui::guide_folders()) {
+                const QStringList pages =
+                    QDir(folder).entryList({QStringLiteral("*.md")}, QDir::Files, QDir::Name);
+                if (!pages.isEmpty()) {
+                    viewer->show_file(pages.front());
+                    break;
+                }
+            }
+        }
+        QVERIFY2(!viewer->showing_missing(), qPrintable(viewer->missing_text()));
+        QVERIFY(QTest::qWaitForWindowExposed(viewer));
+        shoot(*viewer, QStringLiteral("guide"));
+    }
 
 private slots:
     void every_main_screen_data() {
@@ -131,6 +183,10 @@ private slots:
             QApplication::setPalette(dark_palette());
         }
         const auto restore = qScopeGuard([&] { QApplication::setPalette(light); });
+        first_run();
+        if (QTest::currentTestFailed()) {
+            return;
+        }
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("lab.sqlite"));
         auto db = store::Database::open(path);
@@ -231,10 +287,10 @@ private slots:
         window.show_screen(ui::MainWindow::Screen::results);
         auto* tabs = window.findChild<QTabWidget*>(QStringLiteral("resultsTabs"));
         QVERIFY(tabs);
-        const QStringList names{QStringLiteral("results_sensitivities"),
-                                QStringLiteral("results_matrix"), QStringLiteral("results_budget"),
-                                QStringLiteral("results_positions"), QStringLiteral("results_gum_mc"),
-                                QStringLiteral("results_comparison")};
+        const QStringList names{
+            QStringLiteral("results_sensitivities"), QStringLiteral("results_matrix"),
+            QStringLiteral("results_budget"),        QStringLiteral("results_positions"),
+            QStringLiteral("results_gum_mc"),        QStringLiteral("results_comparison")};
         for (int t = 0; t < tabs->count(); ++t) {
             tabs->setCurrentIndex(t);
             shoot(window, names.value(t, QStringLiteral("results_%1").arg(t)));

@@ -37,7 +37,11 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
@@ -497,7 +501,10 @@ private slots:
         QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("Ada Rossi")),
                  qPrintable(window.statusBar()->currentMessage()));
         QVERIFY(!window.statusBar()->currentMessage().contains(QStringLiteral("administrator")));
-        QVERIFY(window.menuBar()->actions().size() == 1);
+        QCOMPARE(window.menuBar()->actions().first()->text(), QStringLiteral("&Sessione"));
+        // Qt's own strings too (standard buttons, file dialogs: qt6-translations-l10n).
+        QDialogButtonBox buttons(QDialogButtonBox::Cancel | QDialogButtonBox::Open);
+        QCOMPARE(buttons.button(QDialogButtonBox::Cancel)->text(), QStringLiteral("Annulla"));
 
         language = child<QComboBox>(window, "languageCombo");
         QCOMPARE(language->currentData().toString(), QStringLiteral("it"));
@@ -505,6 +512,30 @@ private slots:
         QTRY_COMPARE(changed.count(), 2);
         QCOMPARE(child<QListWidget>(window, "navigation")->item(1)->text(),
                  QStringLiteral("Calibrate"));
+        QDialogButtonBox english(QDialogButtonBox::Cancel);
+        QCOMPARE(english.button(QDialogButtonBox::Cancel)->text(), QStringLiteral("Cancel"));
+    }
+
+    // The package installs the compiled translation beside the program
+    // (share/triaxcal/translations); that file is used before the one built in.
+    void the_installed_translation_is_used_first() {
+        const QString folder = installed_translations_folder();
+        QVERIFY2(!QFileInfo::exists(folder), qPrintable(folder)); // the build tree has none
+        QCOMPARE(translation_file(QStringLiteral("it")), QStringLiteral(":/i18n/triaxcal_it.qm"));
+        QVERIFY(translation_file(QStringLiteral("xx")).isEmpty());
+        QVERIFY(!use_language(QStringLiteral("xx")));
+        QCOMPARE(language_in_use(), QStringLiteral("en"));
+
+        QVERIFY(QDir().mkpath(folder));
+        const QString installed = folder + QStringLiteral("/triaxcal_it.qm");
+        QVERIFY(QFile::copy(QStringLiteral(":/i18n/triaxcal_it.qm"), installed));
+        QCOMPARE(translation_file(QStringLiteral("it")), installed);
+        QVERIFY(use_language(QStringLiteral("it")));
+        QCOMPARE(QCoreApplication::translate("triaxcal::ui::MainWindow", "&Session"),
+                 QStringLiteral("&Sessione"));
+        QVERIFY(use_language(QStringLiteral("en")));
+        QVERIFY(QFile::remove(installed));
+        QVERIFY(QDir(QDir::cleanPath(folder + QStringLiteral("/../.."))).removeRecursively());
     }
 
 private:

@@ -305,8 +305,9 @@ constexpr int days_left_role = Qt::UserRole + 1;
 }
 
 void CalibratePage::check_reference() {
+    // Due today counts as overdue, as the sequencer counts it (due_on <= today is refused).
     reference_overdue_ =
-        reference_->count() > 0 && reference_->currentData(days_left_role).toInt() < 0;
+        reference_->count() > 0 && reference_->currentData(days_left_role).toInt() <= 0;
     check_can_start();
 }
 
@@ -537,8 +538,8 @@ void CalibratePage::on_finished(const RunEnd& end) {
                                  "and the results are evaluated."));
             break;
         case session::RunOutcome::paused:
-            outcome_->setText(tr("<b>The calibration is paused.</b> %1 Everything measured so far "
-                                 "is kept; continue when ready.")
+            outcome_->setText(tr("<b>The calibration is paused</b> (%1). Everything measured so "
+                                 "far is kept; continue when ready.")
                                   .arg(end.reason.toHtmlEscaped()));
             break;
         case session::RunOutcome::aborted:

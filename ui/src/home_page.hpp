@@ -1,14 +1,22 @@
-// Home: what to do next. Sessions that can be continued ("continue the calibration of …, 14 of
-// 58 points done"), the recent calibrations, and warnings: reference sensors near or past their
-// due date, planes whose characterisation is missing or old.
+// Home: what to do next. Until the laboratory has completed its first calibration, a "Getting
+// started" checklist (the bench, a reference sensor with a valid certificate, operators and
+// metrologists, the device and its customer, the first calibration), each step done or to do as
+// the database says, with a button to the screen where it is done. Then the sessions that can be
+// continued ("continue the calibration of …, 14 of 58 points done"), the recent calibrations,
+// and warnings: reference sensors near or past their due date, planes whose characterisation is
+// missing or old.
 #pragma once
 
 #include <triaxcal/ui/app_context.hpp>
 
 #include <QWidget>
 
+#include <array>
+
+class QGroupBox;
 class QLabel;
 class QListWidget;
+class QPushButton;
 
 namespace triaxcal::ui {
 
@@ -30,10 +38,29 @@ signals:
     void continueRequested(std::int64_t session_id);
     void newCalibrationRequested();
     void resultsRequested(std::int64_t session_id);
+    /// A Getting started step's button: the screen where the step is done.
+    void settingsRequested();
+    void referencesRequested();
+    void usersRequested();
+    void devicesRequested();
 
 private:
+    /// The Getting started steps, in the order shown.
+    enum Step { BenchStep, ReferenceStep, UsersStep, DeviceStep, CalibrationStep, StepCount };
+    struct StepRow {
+        QLabel* state = nullptr;  ///< "Done" or "To do" (its "done" property says which)
+        QLabel* detail = nullptr; ///< what is there, or what to do and where
+        QPushButton* button = nullptr;
+    };
+    QGroupBox* build_getting_started();
+    /// Shows the checklist while no calibration is completed, each step read from the database.
+    void refresh_getting_started();
+    void set_step(Step step, bool done, const QString& detail);
+
     AppContext& context_;
     QLabel* greeting_ = nullptr;
+    QGroupBox* getting_started_ = nullptr;
+    std::array<StepRow, StepCount> steps_{};
     QListWidget* resumable_ = nullptr;
     QListWidget* recent_ = nullptr;
     QListWidget* warnings_ = nullptr;

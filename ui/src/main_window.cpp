@@ -3,6 +3,7 @@
 #include "characterisation_wizard.hpp"
 #include "devices_page.hpp"
 #include "first_start_page.hpp"
+#include "guide_viewer.hpp"
 #include "home_page.hpp"
 #include "planes_page.hpp"
 #include "references_page.hpp"
@@ -17,25 +18,54 @@
 #include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
+#include <QAction>
 #include <QCloseEvent>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMenu>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QPixmap>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QSvgRenderer>
 #include <QTimer>
 
 namespace triaxcal::ui {
 
 namespace {
 enum OuterPage { sign_in_index = 0, first_start_index = 1, application_index = 2 };
+constexpr std::array<Guide, 3> guides{Guide::operator_guide, Guide::metrologist_guide,
+                                      Guide::administrator_guide};
+} // namespace
+
+QIcon application_icon() {
+    // Drawn here rather than by Qt's SVG icon engine, a plugin a system may lack.
+    QSvgRenderer svg(QStringLiteral(":/triaxcal/org.triaxcal.TriaxCal.svg"));
+    QIcon icon;
+    if (!svg.isValid()) {
+        return icon;
+    }
+    for (int size : {16, 22, 24, 32, 48, 64, 128, 256}) {
+        QPixmap pixmap(size, size);
+        pixmap.fill(Qt::transparent);
+        QPainter painter(&pixmap);
+        painter.setRenderHint(QPainter::Antialiasing);
+        svg.render(&painter);
+        painter.end();
+        icon.addPixmap(pixmap);
+    }
+    return icon;
 }
 
 MainWindow::MainWindow(AppContext& context, QWidget* parent)
     : QMainWindow(parent), context_(context) {
     setObjectName(QStringLiteral("mainWindow"));
+    setWindowIcon(application_icon());
     build();
+    connect(&context_, &AppContext::userChanged, this, &MainWindow::update_help_shortcut);
     auto users_list = store::list_users(context_.db());
     outer_->setCurrentIndex(users_list && users_list->empty() ? first_start_index : sign_in_index);
     resize(1280, 860);
@@ -82,10 +112,13 @@ void MainWindow::build() {
     layout->addWidget(screens_, 1);
     outer_->addWidget(application);
 
+    // The menus of the language before go with their actions (and their shortcuts, F1).
+    qDeleteAll(menuBar()->findChildren<QMenu*>(QString(), Qt::FindDirectChildrenOnly));
     menuBar()->clear();
     auto* session_menu = menuBar()->addMenu(tr("&Session"));
     session_menu->addAction(tr("Sign &out"), this, &MainWindow::sign_out);
     session_menu->addAction(tr("&Quit"), this, &QWidget::close);
+    build_help_menu();
 
     connect(navigation_, &QListWidget::currentRowChanged, screens_, [this](int row) {
         screens_->setCurrentIndex(row);
@@ -105,6 +138,11 @@ void MainWindow::build() {
     connect(first_start, &FirstStartPage::laboratoryCreated, this, &MainWindow::signed_in);
     connect(home_, &HomePage::newCalibrationRequested, this,
             [this] { show_screen(Screen::calibrate); });
+    connect(home_, &HomePage::settingsRequested, this, [this] { show_screen(Screen::settings); });
+    connect(home_, &HomePage::referencesRequested, this,
+            [this] { show_screen(Screen::references); });
+    connect(home_, &HomePage::usersRequested, this, [this] { show_screen(Screen::users); });
+    connect(home_, &HomePage::devicesRequested, this, [this] { show_screen(Screen::devices); });
     connect(home_, &HomePage::continueRequested, this, [this](std::int64_t id) {
         show_screen(Screen::calibrate);
         calibrate_->resume(id);
@@ -125,9 +163,8 @@ void MainWindow::build() {
         QTimer::singleShot(0, this, &MainWindow::apply_pending_language);
     });
     for (CalibrationRunner* runner : {&calibrate_->runner(), &planes_->wizard().runner()}) {
-        connect(runner, &CalibrationRunner::finished, this, [this] {
-            QTimer::singleShot(0, this, &MainWindow::apply_pending_language);
-        });
+        connect(runner, &CalibrationRunner::finished, this,
+                [this] { QTimer::singleShot(0, this, &MainWindow::apply_pending_language); });
     }
     connect(workbench_, &WorkbenchPage::runFinished, this,
             [this] { QTimer::singleShot(0, this, &MainWindow::apply_pending_language); });
@@ -170,6 +207,80 @@ void MainWindow::apply_pending_language() {
         statusBar()->clearMessage();
     }
     emit languageChanged(code);
+}
+
+void MainWindow::build_help_menu() {
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    help->setObjectName(QStringLiteral("helpMenu"));
+    const std::array<QString, 3> texts{tr("&Operator's guide"), tr("&Metrologist's guide"),
+                                       tr("&Administrator's guide")};
+    const std::array<const char*, 3> names{"operatorGuideAction", "metrologistGuideAction",
+                                           "administratorGuideAction"};
+    for (std::size_t i = 0; i < guides.size(); ++i) {
+        QAction* action = help->addAction(texts[i]);
+        action->setObjectName(QString::fromLatin1(names[i]));
+        action->setShortcutContext(Qt::ApplicationShortcut); // F1 in the guides' window too
+        const Guide guide = guides[i];
+        connect(action, &QAction::triggered, this, [this, guide] { show_guide(guide); });
+        guide_actions_[i] = action;
+    }
+    help->addSeparator();
+    QAction* about = help->addAction(tr("A&bout TriaxCal"), this, &MainWindow::show_about);
+    about->setObjectName(QStringLiteral("aboutAction"));
+    about->setMenuRole(QAction::AboutRole);
+    update_help_shortcut();
+}
+
+void MainWindow::update_help_shortcut() {
+    // The shortcut sits on the role's guide, so the menu shows which one F1 opens.
+    const auto& user = context_.user();
+    const Guide mine = guide_for_role(user ? std::optional(user->role) : std::nullopt);
+    for (std::size_t i = 0; i < guides.size(); ++i) {
+        if (guide_actions_[i]) {
+            guide_actions_[i]->setShortcut(
+                guides[i] == mine ? QKeySequence(QKeySequence::HelpContents) : QKeySequence());
+        }
+    }
+}
+
+void MainWindow::show_guide(Guide guide) {
+    if (!guide_viewer_) {
+        guide_viewer_ = new GuideViewer(this);
+        guide_viewer_->setWindowIcon(windowIcon());
+    }
+    guide_viewer_->show_guide(guide);
+    guide_viewer_->show();
+    guide_viewer_->raise();
+    guide_viewer_->activateWindow();
+}
+
+GuideViewer* MainWindow::guide_viewer() const {
+    return guide_viewer_.data();
+}
+
+void MainWindow::show_about() {
+    if (!about_) {
+        about_ = new QMessageBox(this);
+        about_->setObjectName(QStringLiteral("aboutBox"));
+        about_->setAttribute(Qt::WA_DeleteOnClose);
+        about_->setStandardButtons(QMessageBox::Close);
+        about_->setTextFormat(Qt::RichText);
+    }
+    about_->setWindowTitle(tr("About TriaxCal"));
+    about_->setIconPixmap(windowIcon().pixmap(96, 96));
+    about_->setText(tr("<h3>TriaxCal %1</h3>"
+                       "<p>Calibration of 3-axis accelerometers, above all low-cost digital "
+                       "MEMS, on a single-axis vibration exciter: inclined planes turn one "
+                       "vertical vibration into excitation of all three axes at once, and the "
+                       "main and transverse sensitivities are found with their GUM and Monte "
+                       "Carlo uncertainties.</p>"
+                       "<p>The method is INRiM's (Istituto Nazionale di Ricerca Metrologica): "
+                       "Prato, Mazzoleni, Schiavi, ACTA IMEKO 9(5) 2020; Metrologia 57 (2020) "
+                       "035013.</p>")
+                        .arg(QStringLiteral(TRIAXCAL_VERSION)));
+    about_->setModal(false); // STYLE.md: no blocking dialogs
+    about_->show();
+    about_->raise();
 }
 
 void MainWindow::show_screen(Screen screen) {

@@ -8,6 +8,7 @@
 #include <QFileInfo>
 #include <QJsonObject>
 #include <QSqlError>
+#include <QStandardPaths>
 #include <QUuid>
 
 namespace triaxcal::store {
@@ -138,6 +139,11 @@ void Database::rollback() {
         (void)run(impl_->connection, "rolling back", QStringLiteral("RELEASE ") + name);
     }
     --impl_->depth;
+}
+
+QString default_database_path() {
+    return QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
+           QStringLiteral("/TriaxCal/triaxcal.sqlite");
 }
 
 Result<Database> Database::open(const QString& path, const DatabaseOptions& options) {

@@ -53,6 +53,13 @@ struct DatabaseOptions {
     std::span<const Migration> migrations = schema_migrations();
 };
 
+/// The database triaxcal and triaxcal-cli open when none is named (--db): triaxcal.sqlite in
+/// the per-user data folder, `TriaxCal/` under QStandardPaths::GenericDataLocation
+/// (~/.local/share/TriaxCal/triaxcal.sqlite on Linux). Both programs use this one function, so
+/// they share the default whatever their application names are. The folder is not created
+/// here; Database::open creates it.
+QString default_database_path();
+
 class Database {
 public:
     /// Opens (or creates) the database at `path`, sets its pragmas, checks that it is a TriaxCal
