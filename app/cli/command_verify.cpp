@@ -7,6 +7,7 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonValue>
 
 namespace triaxcal::cli {
 
@@ -16,7 +17,8 @@ int run_verify(Context& context) {
         QStringLiteral("Checks a certificate file (PDF or DCC XML): its electronic signature, "
                        "that the laboratory's key made it, and that the database issued exactly "
                        "this file. Exit 0 only if it is intact and current."));
-    parser.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("certificate.pdf or certificate.xml"));
+    parser.addPositionalArgument(QStringLiteral("FILE"),
+                                 QStringLiteral("certificate.pdf or certificate.xml"));
     if (auto code = parse_command_line(context, parser)) {
         return *code;
     }
@@ -51,15 +53,18 @@ int run_verify(Context& context) {
                     {"kind", report->kind == session::FileKind::pdf ? "pdf" : "dcc"},
                     {"intact", report->intact},
                     {"number", to_qstring(report->number)},
-                    {"status", to_qstring(store::to_string(report->status))},
+                    // No status for a file the database did not issue (or cannot be read).
+                    {"status", report->number.empty()
+                                   ? QJsonValue(QJsonValue::Null)
+                                   : QJsonValue(to_qstring(store::to_string(report->status)))},
                     {"superseded_by", to_qstring(report->superseded_by)},
                     {"issued_at", to_qstring(report->issued_at)},
                     {"content_sha256", to_qstring(report->content_sha256)},
                     {"signer", to_qstring(report->signer_subject)},
                     {"problems", problems}});
     } else if (ok) {
-        context.out << path << ": intact: certificate " << to_qstring(report->number)
-                    << " issued " << to_qstring(report->issued_at) << ", signed by "
+        context.out << path << ": intact: certificate " << to_qstring(report->number) << " issued "
+                    << to_qstring(report->issued_at) << ", signed by "
                     << to_qstring(report->signer_subject) << '\n';
     } else {
         for (const std::string& p : report->problems) {

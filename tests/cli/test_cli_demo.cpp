@@ -14,12 +14,12 @@
 #include <triaxcal/session/lab_identity.hpp>
 #include <triaxcal/store/conditions.hpp>
 #include <triaxcal/store/customers.hpp>
+#include <triaxcal/store/database.hpp>
 #include <triaxcal/store/devices.hpp>
 #include <triaxcal/store/laboratory.hpp>
+#include <triaxcal/store/planes.hpp>
 #include <triaxcal/store/sessions.hpp>
 #include <triaxcal/store/users.hpp>
-#include <triaxcal/store/database.hpp>
-#include <triaxcal/store/planes.hpp>
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -321,15 +321,14 @@ private slots:
         const QString xml = out + QStringLiteral("/certificate.xml");
         QVERIFY(QFile::exists(pdf) && QFile::exists(xml));
         const QString schemas = QStringLiteral(TRIAXCAL_SCHEMAS);
-        auto [lint, lint_out] = tool(QStringLiteral(TRIAXCAL_XMLLINT),
-                                     {QStringLiteral("--nonet"), QStringLiteral("--noout"),
-                                      QStringLiteral("--schema"),
-                                      schemas + QStringLiteral("/triaxcal_certificate_v1.xsd"), xml},
-                                     QStringLiteral("XML_CATALOG_FILES=") + schemas +
-                                         QStringLiteral("/catalog.xml"));
+        auto [lint, lint_out] =
+            tool(QStringLiteral(TRIAXCAL_XMLLINT),
+                 {QStringLiteral("--nonet"), QStringLiteral("--noout"), QStringLiteral("--schema"),
+                  schemas + QStringLiteral("/triaxcal_certificate_v1.xsd"), xml},
+                 QStringLiteral("XML_CATALOG_FILES=") + schemas + QStringLiteral("/catalog.xml"));
         QVERIFY2(lint == 0, qPrintable(lint_out));
-        Run key = cli({QStringLiteral("--db"), db, QStringLiteral("certificate"),
-                       QStringLiteral("key")});
+        Run key =
+            cli({QStringLiteral("--db"), db, QStringLiteral("certificate"), QStringLiteral("key")});
         QVERIFY2(key.code == 0 && key.out.startsWith("-----BEGIN CERTIFICATE-----"),
                  key.err.constData());
         QVERIFY(write_file(dir_.filePath(QStringLiteral("lab.pem")), key.out));
@@ -356,24 +355,34 @@ private slots:
             bytes[at] = static_cast<char>(bytes[at] ^ 0x20);
             const QString changed = file + QStringLiteral(".changed");
             QVERIFY(write_file(changed, bytes));
-            Run bad = cli({QStringLiteral("--db"), db, QStringLiteral("verify"), changed});
+            Run bad = cli({QStringLiteral("--db"), db, QStringLiteral("--json"),
+                           QStringLiteral("verify"), changed});
             QVERIFY2(bad.code == 1, (bad.out + bad.err).constData());
+            const QJsonObject b = QJsonDocument::fromJson(bad.out).object();
+            QVERIFY2(!b.value(QStringLiteral("intact")).toBool(), bad.out.constData());
+            QVERIFY(!b.value(QStringLiteral("problems")).toArray().isEmpty());
+            // A status only for a certificate the database knows, never a default "issued".
+            QVERIFY2(b.value(QStringLiteral("number")).toString().isEmpty()
+                         ? b.value(QStringLiteral("status")).isNull()
+                         : b.value(QStringLiteral("status")).toString() == QLatin1String("issued"),
+                     bad.out.constData());
         }
 
         // A row of the certificate changed behind TriaxCal's back, in a backup copy.
         const QString copy = dir_.filePath(QStringLiteral("tampered.sqlite"));
-        Run backup = cli({QStringLiteral("--db"), db, QStringLiteral("db"), QStringLiteral("backup"),
-                          copy});
+        Run backup =
+            cli({QStringLiteral("--db"), db, QStringLiteral("db"), QStringLiteral("backup"), copy});
         QVERIFY2(backup.code == 0, backup.err.constData());
-        Run clean = cli({QStringLiteral("--db"), copy, QStringLiteral("db"), QStringLiteral("check")});
+        Run clean =
+            cli({QStringLiteral("--db"), copy, QStringLiteral("db"), QStringLiteral("check")});
         QVERIFY2(clean.code == 0, (clean.out + clean.err).constData());
         {
             auto opened = store::Database::open(copy);
             QVERIFY(opened);
             QSqlQuery q(opened->connection());
             QVERIFY(q.exec(QStringLiteral("DROP TRIGGER certificates_issued_immutable")));
-            QVERIFY(q.exec(QStringLiteral(
-                "UPDATE certificates SET issued_at = '2020-01-01T00:00:00.000Z'")));
+            QVERIFY(q.exec(
+                QStringLiteral("UPDATE certificates SET issued_at = '2020-01-01T00:00:00.000Z'")));
             QVERIFY(q.exec(QStringLiteral(
                 "CREATE TRIGGER certificates_issued_immutable BEFORE UPDATE ON certificates "
                 "BEGIN SELECT 1; END")));
@@ -382,11 +391,14 @@ private slots:
                          QStringLiteral("db"), QStringLiteral("check")});
         QCOMPARE(check.code, 1);
         bool named = false;
-        for (const QJsonValue& f :
-             QJsonDocument::fromJson(check.out).object().value(QStringLiteral("findings")).toArray()) {
-            named = named ||
-                    (f.toObject().value(QStringLiteral("table")).toString() == QLatin1String("certificates") &&
-                     f.toObject().value(QStringLiteral("code")).toString() == QLatin1String("data_changed"));
+        for (const QJsonValue& f : QJsonDocument::fromJson(check.out)
+                                       .object()
+                                       .value(QStringLiteral("findings"))
+                                       .toArray()) {
+            named = named || (f.toObject().value(QStringLiteral("table")).toString() ==
+                                  QLatin1String("certificates") &&
+                              f.toObject().value(QStringLiteral("code")).toString() ==
+                                  QLatin1String("data_changed"));
         }
         QVERIFY2(named, check.out.constData());
     }
@@ -397,8 +409,8 @@ private slots:
         const QString db = dir_.filePath(QStringLiteral("review.sqlite"));
         Run analyzed = cli({QStringLiteral("--db"), db, QStringLiteral("analyze"),
                             dir_.filePath(QStringLiteral("a-run")), QStringLiteral("--out"),
-                            dir_.filePath(QStringLiteral("review.json")), QStringLiteral("--trials"),
-                            QStringLiteral("10000")});
+                            dir_.filePath(QStringLiteral("review.json")),
+                            QStringLiteral("--trials"), QStringLiteral("10000")});
         QVERIFY2(analyzed.code == 0, analyzed.err.right(2000).constData());
         const QString uuid = read_json(dir_.filePath(QStringLiteral("review.json")))
                                  .value(QStringLiteral("session"))
@@ -439,14 +451,18 @@ private slots:
         const QString op = QString::fromStdString(operator_name);
         const QStringList base{QStringLiteral("--db"), db, QStringLiteral("--json"),
                                QStringLiteral("certificate")};
-        Run prepared = cli(base + QStringList{QStringLiteral("prepare"), uuid, QStringLiteral("--by"),
-                                              op, QStringLiteral("--received"),
-                                              QStringLiteral("2026-12-01"), QStringLiteral("--condition"),
-                                              QStringLiteral("as new")});
+        Run prepared =
+            cli(base + QStringList{QStringLiteral("prepare"), uuid, QStringLiteral("--by"), op,
+                                   QStringLiteral("--received"), QStringLiteral("2026-12-01"),
+                                   QStringLiteral("--condition"), QStringLiteral("as new")});
         QVERIFY2(prepared.code == 0, prepared.err.constData());
-        QCOMPARE(QJsonDocument::fromJson(prepared.out).object().value(QStringLiteral("stage")).toString(),
+        QCOMPARE(QJsonDocument::fromJson(prepared.out)
+                     .object()
+                     .value(QStringLiteral("stage"))
+                     .toString(),
                  QStringLiteral("awaiting_performed"));
-        const auto sign = [&](const char* meaning, const QString& user, const QByteArray& password) {
+        const auto sign = [&](const char* meaning, const QString& user,
+                              const QByteArray& password) {
             return cli(base + QStringList{QStringLiteral("sign"), uuid, QStringLiteral("--meaning"),
                                           QLatin1String(meaning), QStringLiteral("--user"), user},
                        120000, password + "\n");
@@ -459,14 +475,18 @@ private slots:
         QVERIFY(sign("reviewed", QStringLiteral("maria"), "a long password").code == 0);
         Run approved = sign("approved", QStringLiteral("maria"), "a long password");
         QVERIFY2(approved.code == 0, approved.err.constData());
-        QCOMPARE(QJsonDocument::fromJson(approved.out).object().value(QStringLiteral("stage")).toString(),
+        QCOMPARE(QJsonDocument::fromJson(approved.out)
+                     .object()
+                     .value(QStringLiteral("stage"))
+                     .toString(),
                  QStringLiteral("approved"));
         const QString out = dir_.filePath(QStringLiteral("review-out"));
         Run issued = cli(base + QStringList{QStringLiteral("issue"), uuid, QStringLiteral("--by"),
                                             QStringLiteral("maria"), QStringLiteral("--out"), out});
         QVERIFY2(issued.code == 0, issued.err.constData());
         for (const char* name : {"/certificate.pdf", "/certificate.xml"}) {
-            Run v = cli({QStringLiteral("--db"), db, QStringLiteral("verify"), out + QLatin1String(name)});
+            Run v = cli(
+                {QStringLiteral("--db"), db, QStringLiteral("verify"), out + QLatin1String(name)});
             QVERIFY2(v.code == 0, v.err.constData());
         }
     }

@@ -12,9 +12,13 @@
 #include <triaxcal/session/review.hpp>
 #include <triaxcal/store/check.hpp>
 #include <triaxcal/store/raw_records.hpp>
+#include <triaxcal/store/settings.hpp>
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -273,6 +277,57 @@ private slots:
         auto garbage = session::verify_certificate_file(db, QByteArray("not a certificate"));
         OK(garbage);
         QVERIFY(!garbage->intact);
+    }
+
+    // The key the simulated bench makes sits beside the database and is stored relative to it:
+    // the database, its raw records and its key copied to another folder (the administrator's
+    // guide's "moving the database") issue there with the same key, the old folder gone.
+    void a_moved_database_keeps_its_key() {
+        CertificateLab l = lab();
+        auto key = session::ensure_laboratory_key(*l.db, lab_actor);
+        OK(key);
+        auto setting = store::get_setting(*l.db, "signing_identity");
+        OK(setting);
+        QVERIFY(setting->has_value());
+        const QJsonObject identity =
+            QJsonDocument::fromJson(QByteArray::fromStdString(**setting)).object();
+        const QString stored = identity.value(QStringLiteral("key_file")).toString();
+        QCOMPARE(stored, QFileInfo(l.db->path()).fileName() + QStringLiteral(".signing-key.pem"));
+
+        QTemporaryDir elsewhere;
+        const QString moved =
+            elsewhere.filePath(QStringLiteral("moved/") + QFileInfo(l.db->path()).fileName());
+        OK(store::backup(*l.db, moved));
+        const QString old_key = l.db->path() + QStringLiteral(".signing-key.pem");
+        QVERIFY(QFile::copy(old_key, moved + QStringLiteral(".signing-key.pem")));
+        QVERIFY(QFile::rename(old_key, old_key + QStringLiteral(".gone")));
+        {
+            auto copy = store::Database::open(moved);
+            OK(copy);
+            auto moved_key = session::laboratory_key(*copy);
+            OK(moved_key);
+            QCOMPARE(moved_key->private_key_pem, key->private_key_pem);
+        }
+        // The original, its key gone, says which file it looked for and what to do.
+        auto lost = session::laboratory_key(*l.db);
+        QVERIFY(!lost);
+        QVERIFY2(contains(lost.error().message, old_key.toStdString()),
+                 lost.error().message.c_str());
+        QVERIFY(QFile::rename(old_key + QStringLiteral(".gone"), old_key));
+
+        // A key kept outside the database's folder is stored by its absolute path.
+        const QString outside = elsewhere.filePath(QStringLiteral("keys/lab-key.pem"));
+        QVERIFY(QDir().mkpath(QFileInfo(outside).absolutePath()));
+        write_file(outside, QByteArray::fromStdString(key->private_key_pem));
+        OK(session::install_laboratory_key(*l.db, lab_actor, outside, key->certificate_pem));
+        auto again = store::get_setting(*l.db, "signing_identity");
+        OK(again);
+        QCOMPARE(QJsonDocument::fromJson(QByteArray::fromStdString(**again))
+                     .object()
+                     .value(QStringLiteral("key_file"))
+                     .toString(),
+                 QFileInfo(outside).absoluteFilePath());
+        OK(session::laboratory_key(*l.db));
     }
 
     void missing_items_refuse_the_certificate_naming_them_data() {

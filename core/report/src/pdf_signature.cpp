@@ -335,8 +335,10 @@ Result<PdfSignatureCheck> verify_pdf_signature(const QByteArray& pdf) {
         return cert.error();
     }
     if (r[2] + r[3] != pdf.size()) { // cannot overflow: checked above
-        return make_error("the PDF has " + std::to_string(pdf.size() - r[2] - r[3]) +
-                          " bytes after its signed part: something was appended after signing");
+        const auto extra = pdf.size() - r[2] - r[3];
+        return make_error("the PDF has " + std::to_string(extra) +
+                          (extra == 1 ? " byte" : " bytes") +
+                          " after its signed part: something was appended after signing");
     }
     // The full check, as any reader does it; trust in the certificate is not its business.
     auto pem = verify_cms(**cms, **cert, signed_bytes);

@@ -1,7 +1,6 @@
 // The amplitude loop and synchronous records.
-#include <triaxcal/session/acquisition.hpp>
-
 #include <triaxcal/engine/sinefit.hpp>
+#include <triaxcal/session/acquisition.hpp>
 
 #include <QString>
 
@@ -15,14 +14,17 @@ namespace triaxcal::session {
 
 namespace {
 
-std::string num(double v) { return QString::number(v, 'g', 4).toStdString(); }
+std::string num(double v) {
+    return QString::number(v, 'g', 4).toStdString();
+}
 
-Result<std::size_t> channel_of(const rig::DaqRecord& r, rig::DaqChannelRole role, const char* what) {
+Result<std::size_t> channel_of(const rig::DaqRecord& r, rig::DaqChannelRole role,
+                               const char* what) {
     if (const auto c = r.channel_index(role)) {
         return *c;
     }
     return make_error(std::string("the DAQ has no ") + what +
-                      " channel; assign one in Settings → Rig");
+                      " channel; assign one under Settings → Bench");
 }
 
 // a_ref from a short DAQ record.
@@ -53,8 +55,8 @@ double reachable_level(const rig::ExciterLimits& limits, double frequency_hz, do
     if (limits.max_displacement_pp_m > 0.0) {
         const double omega = 2.0 * std::numbers::pi * frequency_hz;
         // Peak displacement a_peak/ω², with a 10 % margin on the stroke.
-        const double max_rms = 0.9 * (limits.max_displacement_pp_m / 2.0) * omega * omega /
-                               std::numbers::sqrt2;
+        const double max_rms =
+            0.9 * (limits.max_displacement_pp_m / 2.0) * omega * omega / std::numbers::sqrt2;
         level = std::min(level, max_rms);
     }
     if (limits.max_acceleration_rms_ms2 > 0.0) {
@@ -71,8 +73,7 @@ void settle(rig::Rig& rig, double seconds, std::stop_token stop) {
         sim->wait(seconds, stop);
         return;
     }
-    const auto until = std::chrono::steady_clock::now() +
-                       std::chrono::duration<double>(seconds);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!stop.stop_requested() && std::chrono::steady_clock::now() < until) {
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
@@ -87,15 +88,16 @@ Result<LevelResult> settle_level(rig::Rig& rig, double frequency_hz, double s_re
     out.target_rms = reachable_level(limits, frequency_hz, rules.target_a_ref_rms);
     const std::string at = num(frequency_hz) + " Hz";
     double drive = drive_hint > 0.0 ? drive_hint : 0.05 * limits.max_drive;
-    auto set = rig.exciter().call([frequency_hz, drive](rig::Exciter& e, std::stop_token) -> Result<bool> {
-        if (auto r = e.set_frequency(frequency_hz); !r) {
-            return r;
-        }
-        if (auto r = e.set_drive(drive); !r) {
-            return r;
-        }
-        return e.set_enabled(true);
-    });
+    auto set =
+        rig.exciter().call([frequency_hz, drive](rig::Exciter& e, std::stop_token) -> Result<bool> {
+            if (auto r = e.set_frequency(frequency_hz); !r) {
+                return r;
+            }
+            if (auto r = e.set_drive(drive); !r) {
+                return r;
+            }
+            return e.set_enabled(true);
+        });
     if (!set) {
         return make_error("exciter at " + at + ": " + set.error().message);
     }
@@ -114,22 +116,24 @@ Result<LevelResult> settle_level(rig::Rig& rig, double frequency_hz, double s_re
             return out;
         }
         if (!(*level > 0.0)) {
-            return make_error("amplitude loop at " + at + ": the reference sees no vibration at drive " +
-                              num(drive) + " V; check the amplifier, the exciter and the reference cable");
+            return make_error("amplitude loop at " + at +
+                              ": the reference sees no vibration at drive " + num(drive) +
+                              " V; check the amplifier, the exciter and the reference cable");
         }
         // The exciter is linear in the drive: scale it, aiming at the middle of the band.
         double next = drive * out.target_rms / *level;
         if (next > limits.max_drive) {
             if (drive >= limits.max_drive) {
                 return make_error("amplitude loop at " + at + ": the exciter reaches only " +
-                                  num(*level) + " m/s² at its drive limit " + num(limits.max_drive) +
-                                  " V, short of " + num(out.target_rms) +
-                                  " m/s²; lower the target level for this frequency");
+                                  num(*level) + " m/s² at its drive limit " +
+                                  num(limits.max_drive) + " V, short of " + num(out.target_rms) +
+                                  " m/s²; check the amplifier's gain and the exciter's load");
             }
             next = limits.max_drive;
         }
         drive = next;
-        auto r = rig.exciter().call([drive](rig::Exciter& e, std::stop_token) { return e.set_drive(drive); });
+        auto r = rig.exciter().call(
+            [drive](rig::Exciter& e, std::stop_token) { return e.set_drive(drive); });
         if (!r) {
             return make_error("exciter at " + at + ": " + r.error().message);
         }
@@ -147,8 +151,9 @@ Result<PointRecords> record_point(rig::Rig& rig, double seconds, bool with_mems,
         [seconds, stop](rig::Daq& d, std::stop_token) { return d.acquire(seconds, stop); });
     std::optional<rig::InstrumentJob<Result<rig::MemsRecord>>> mems_job;
     if (with_mems) {
-        mems_job = rig.mems_board().submit(
-            [seconds, stop](rig::MemsBoard& m, std::stop_token) { return m.record(seconds, stop); });
+        mems_job = rig.mems_board().submit([seconds, stop](rig::MemsBoard& m, std::stop_token) {
+            return m.record(seconds, stop);
+        });
     }
     daq_job.future.waitForFinished();
     Result<rig::DaqRecord> daq = daq_job.future.takeResult();
@@ -173,7 +178,8 @@ Result<PointRecords> record_point(rig::Rig& rig, double seconds, bool with_mems,
         return ref.error();
     }
     out.reference_channel = *ref;
-    const rig::DaqSettings settings = rig.daq().call([](rig::Daq& d, std::stop_token) { return d.settings(); });
+    const rig::DaqSettings settings =
+        rig.daq().call([](rig::Daq& d, std::stop_token) { return d.settings(); });
     if (*ref < settings.ranges_v.size()) {
         out.reference_range_v = settings.ranges_v[*ref];
     }

@@ -1,9 +1,9 @@
 // The laboratory's signing identity (lab_identity.hpp).
 #include <triaxcal/session/lab_identity.hpp>
-
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/store/settings.hpp>
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -21,6 +21,26 @@ struct Identity {
     QString key_file;
 };
 
+// A key in the database's folder (the one the simulated bench makes beside it, or one installed
+// from there) is stored by its path relative to that folder, so the database, its raw records
+// and its key move together to another folder or machine (administrator-guide.md); a key kept
+// elsewhere is stored by its absolute path. Older databases hold absolute paths: still read.
+QDir database_folder(const store::Database& db) {
+    return QFileInfo(db.path()).absoluteDir();
+}
+
+QString stored_key_path(const store::Database& db, const QString& key_file) {
+    const QString absolute = QFileInfo(key_file).absoluteFilePath();
+    const QString relative = database_folder(db).relativeFilePath(absolute);
+    return relative.startsWith(QLatin1String("../")) || QDir::isAbsolutePath(relative) ? absolute
+                                                                                      : relative;
+}
+
+QString resolved_key_path(const store::Database& db, const QString& stored) {
+    return QDir::isAbsolutePath(stored) ? stored
+                                        : QDir::cleanPath(database_folder(db).filePath(stored));
+}
+
 Result<std::optional<Identity>> read_identity(store::Database& db) {
     auto text = store::get_setting(db, identity_key);
     if (!text) {
@@ -36,12 +56,12 @@ Result<std::optional<Identity>> read_identity(store::Database& db) {
         return make_error("setting signing_identity: expected certificate_pem and key_file; "
                           "install the laboratory key again");
     }
-    return std::optional<Identity>{Identity{pem.toStdString(), file}};
+    return std::optional<Identity>{Identity{pem.toStdString(), resolved_key_path(db, file)}};
 }
 
 Result<bool> save_identity(store::Database& db, const store::Actor& actor, const Identity& id) {
     const QJsonObject o{{"certificate_pem", QString::fromStdString(id.certificate_pem)},
-                        {"key_file", QFileInfo(id.key_file).absoluteFilePath()}};
+                        {"key_file", stored_key_path(db, id.key_file)}};
     return store::set_setting(db, actor, identity_key,
                               QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString());
 }
@@ -62,8 +82,9 @@ Result<report::LabKey> laboratory_key(store::Database& db) {
         return id.error();
     }
     if (!*id) {
-        return make_error("the laboratory has no signing key yet: install one (triaxcal-cli key "
-                          "install) or let TriaxCal create one on the simulated bench");
+        return make_error("the laboratory has no signing key yet: install one (triaxcal-cli "
+                          "certificate key --install KEY.pem --certificate CERT.pem) or let "
+                          "TriaxCal create one on the simulated bench");
     }
     QFile file((*id)->key_file);
     if (!file.open(QIODevice::ReadOnly)) {
@@ -103,14 +124,14 @@ Result<report::LabKey> ensure_laboratory_key(store::Database& db, const store::A
     QSaveFile file(path);
     constexpr auto owner_only = QFileDevice::ReadOwner | QFileDevice::WriteOwner;
     if (!file.open(QIODevice::WriteOnly)) {
-        return make_error("cannot write the laboratory's signing key " + path.toStdString() +
-                          ": " + file.errorString().toStdString());
+        return make_error("cannot write the laboratory's signing key " + path.toStdString() + ": " +
+                          file.errorString().toStdString());
     }
     file.setPermissions(owner_only); // the temporary file, before the key is in it
     if (file.write(QByteArray::fromStdString(key->private_key_pem)) < 0 || !file.commit() ||
         !QFile::setPermissions(path, owner_only)) {
-        return make_error("cannot write the laboratory's signing key " + path.toStdString() +
-                          ": " + file.errorString().toStdString());
+        return make_error("cannot write the laboratory's signing key " + path.toStdString() + ": " +
+                          file.errorString().toStdString());
     }
     store::Actor a = actor;
     a.reason = "laboratory signing key created (self-signed): " + a.reason;

@@ -1,7 +1,6 @@
 // The review workflow: who signs what, when (review.hpp).
-#include <triaxcal/session/review.hpp>
-
 #include <triaxcal/report/certificate_content.hpp>
+#include <triaxcal/session/review.hpp>
 #include <triaxcal/store/results.hpp>
 #include <triaxcal/store/sessions.hpp>
 #include <triaxcal/store/settings.hpp>
@@ -60,7 +59,8 @@ Result<ReviewPolicy> get_review_policy(store::Database& db) {
     ReviewPolicy policy;
     if (*text) {
         QJsonParseError error{};
-        const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(**text), &error);
+        const QJsonDocument doc =
+            QJsonDocument::fromJson(QByteArray::fromStdString(**text), &error);
         const QJsonValue sod = doc.object().value(QStringLiteral("separation_of_duties"));
         if (error.error != QJsonParseError::NoError || !sod.isBool()) {
             return make_error("setting review_policy: expected {\"separation_of_duties\": true or "
@@ -85,9 +85,8 @@ Result<bool> set_review_policy(store::Database& db, std::int64_t by_user_id,
                              policy.separation_of_duties
                                  ? "review policy: separation of duties on"
                                  : "review policy: separation of duties off"};
-    return store::set_setting(
-        db, actor, review_policy_key,
-        QJsonDocument(value).toJson(QJsonDocument::Compact).toStdString());
+    return store::set_setting(db, actor, review_policy_key,
+                              QJsonDocument(value).toJson(QJsonDocument::Compact).toStdString());
 }
 
 Result<ReviewStatus> review_status(store::Database& db, std::int64_t session_id) {
@@ -121,7 +120,8 @@ Result<ReviewStatus> review_status(store::Database& db, std::int64_t session_id)
         // Issued: the signatures shown are those of the body the issued certificate states.
         status.stage = ReviewStage::issued;
         const QJsonObject issued =
-            QJsonDocument::fromJson(QByteArray::fromStdString(status.issued->content_json)).object();
+            QJsonDocument::fromJson(QByteArray::fromStdString(status.issued->content_json))
+                .object();
         auto content = report::content_from_json(issued);
         if (!content) {
             return make_error("certificate " + status.issued->number + ": " +
@@ -176,14 +176,15 @@ Result<ReviewStatus> check_request(store::Database& db, const SignatureRequest& 
     }
     const std::string meaning(store::to_string(request.meaning));
     if (!status->next) {
-        return make_error("cannot sign '" + meaning + "': " +
-                          (status->stage == ReviewStage::not_ready
-                               ? status->reason
-                               : "the calibration is already " +
-                                     std::string(to_string(status->stage))));
+        return make_error(
+            "cannot sign '" + meaning + "': " +
+            (status->stage == ReviewStage::not_ready
+                 ? status->reason
+                 : "the calibration is already " + std::string(to_string(status->stage))));
     }
     if (*status->next != request.meaning) {
-        return make_error("cannot sign '" + meaning + "' now: the calibration awaits the signature '" +
+        return make_error("cannot sign '" + meaning +
+                          "' now: the calibration awaits the signature '" +
                           std::string(store::to_string(*status->next)) +
                           "' (performed, then reviewed, then approved)");
     }
@@ -217,9 +218,9 @@ Result<store::Signature> record_signature(store::Database& db, const SignaturePl
         return session.error();
     }
     // The password first: a wrong one counts towards the lockout whatever else is wrong.
-    auto signer = record_sign_in_attempt(
-        db, plan.credentials, password_ok, now_utc,
-        "electronic signature '" + meaning + "' on calibration " + session->uuid);
+    auto signer = record_sign_in_attempt(db, plan.credentials, password_ok, now_utc,
+                                         "electronic signature '" + meaning + "' on calibration " +
+                                             session->uuid);
     if (!signer) {
         return make_error("the signature was not recorded: " + signer.error().message);
     }
@@ -235,8 +236,9 @@ Result<store::Signature> record_signature(store::Database& db, const SignaturePl
     if (request.meaning == store::SignatureMeaning::performed) {
         if (signer->id != session->operator_id) {
             auto op = store::get_user(db, session->operator_id);
-            return make_error(who + " cannot sign 'performed': only the operator who performed "
-                                    "the calibration (" +
+            return make_error(who +
+                              " cannot sign 'performed': only the operator who performed "
+                              "the calibration (" +
                               (op ? printed_name(*op) : std::string("unknown")) + ") can");
         }
     } else {
@@ -253,11 +255,10 @@ Result<store::Signature> record_signature(store::Database& db, const SignaturePl
             for (const store::Signature& s : status->signatures) {
                 if (s.meaning == store::SignatureMeaning::performed && s.signer_id == signer->id) {
                     return make_error(
-                        "separation of duties: " + who +
-                        " performed this calibration and cannot " +
+                        "separation of duties: " + who + " performed this calibration and cannot " +
                         std::string(verb(request.meaning)) +
-                        " it; another metrologist must (an administrator can turn the "
-                        "separation of duties off)");
+                        " it; another metrologist must (the laboratory's review policy "
+                        "separates the duties)");
                 }
             }
         }

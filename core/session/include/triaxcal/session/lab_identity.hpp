@@ -28,6 +28,8 @@ Result<report::LabKey> laboratory_key(store::Database& db);
 Result<report::LabKey> ensure_laboratory_key(store::Database& db, const store::Actor& actor);
 
 /// Installs a laboratory's own key file and certificate (checked to belong together), audited.
+/// The key is not copied: its path is stored, relative to the database's folder when the key is
+/// in it (so the three move together), otherwise absolute.
 Result<bool> install_laboratory_key(store::Database& db, const store::Actor& actor,
                                     const QString& key_file, const std::string& certificate_pem);
 
