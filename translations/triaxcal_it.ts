@@ -1211,7 +1211,7 @@
         <translation>%1, completata il %2</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>Reference sensor %1 has no valid calibration.</source>
         <translation>Il sensore di riferimento %1 non ha una taratura valida.</translation>
     </message>
@@ -1457,7 +1457,7 @@
         <translation>Con il banco simulato, se non ce n’è nessuno, la prima taratura inserisce il MEMS simulato.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+20"/>
         <source>Under Calibrate, choose the device, the reference sensor and the plan, then follow the prompts. The planes are characterised with the laser vibrometer during the calibration when they need it.</source>
         <translation>In Taratura, scegli il dispositivo, il sensore di riferimento e il piano di taratura, poi segui le istruzioni. I piani inclinati vengono caratterizzati con il vibrometro laser durante la taratura, quando serve.</translation>
     </message>
@@ -1549,7 +1549,7 @@
 <context>
     <name>triaxcal::ui::MainWindow</name>
     <message>
-        <location filename="../ui/src/main_window.cpp" line="+75"/>
+        <location filename="../ui/src/main_window.cpp" line="+76"/>
         <source>TriaxCal</source>
         <translation>TriaxCal</translation>
     </message>
@@ -1609,7 +1609,12 @@
         <translation>&amp;Sessione</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
+        <source>Change my &amp;password…</source>
+        <translation>Cambia la mia &amp;password…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Sign &amp;out</source>
         <translation>&amp;Disconnetti</translation>
     </message>
@@ -1669,7 +1674,17 @@
         <translation>Accesso eseguito come %1 (%2)</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
+        <source>Sign in first: you change your own password.</source>
+        <translation>Accedi prima: puoi cambiare solo la tua password.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Your password was changed.</source>
+        <translation>La tua password è stata cambiata.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
         <source>A plane characterisation is running: abort it before signing out.</source>
         <translation>Una caratterizzazione del piano è in corso: interrompila prima di disconnetterti.</translation>
     </message>
@@ -1710,6 +1725,44 @@
         <location line="+31"/>
         <source>Top view of %1, rotation ω = %2°</source>
         <translation>Vista dall’alto del piano %1, rotazione ω = %2°</translation>
+    </message>
+</context>
+<context>
+    <name>triaxcal::ui::PasswordDialog</name>
+    <message>
+        <location filename="../ui/src/password_dialog.cpp" line="+19"/>
+        <source>Change my password</source>
+        <translation>Cambia la mia password</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The new password of %1 is used from the next sign-in and for every electronic signature: at least %2 characters, not the username.</source>
+        <translation>La nuova password di %1 vale dal prossimo accesso e per ogni firma elettronica: almeno %2 caratteri, diversa dal nome utente.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>&amp;Current password:</source>
+        <translation>Password &amp;attuale:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;New password:</source>
+        <translation>&amp;Nuova password:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Repeat it:</source>
+        <translation>&amp;Ripetila:</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>C&amp;hange</source>
+        <translation>&amp;Cambia</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>The two new passwords differ.</source>
+        <translation>Le due nuove password sono diverse.</translation>
     </message>
 </context>
 <context>
@@ -3268,6 +3321,11 @@
         <translation>%1 è integro: certificato %2, emesso il %3, firmato da %4.</translation>
     </message>
     <message>
+        <location line="+5"/>
+        <source>It was signed with a key the laboratory has since replaced.</source>
+        <translation>È stato firmato con una chiave che il laboratorio ha poi sostituito.</translation>
+    </message>
+    <message>
         <location line="+8"/>
         <source>Save the certificate&apos;s PDF and DCC in</source>
         <translation>Salva il PDF e il DCC del certificato in</translation>
@@ -3283,7 +3341,7 @@
         <translation>Certificati (*.pdf *.xml);;Tutti i file (*)</translation>
     </message>
     <message>
-        <location line="-323"/>
+        <location line="-329"/>
         <source>The certificate cannot be shown: %1</source>
         <translation>Impossibile mostrare il certificato: %1</translation>
     </message>

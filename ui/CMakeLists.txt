@@ -19,6 +19,7 @@ add_library(triaxcal_ui STATIC
     src/sign_in_page.cpp
     src/first_start_page.cpp
     src/users_page.cpp
+    src/password_dialog.cpp
     src/audit_view.cpp
     # Calibration: the runner thread, the wizard, live plots, home
     src/calibration_runner.cpp

@@ -61,11 +61,14 @@ int run_verify(Context& context) {
                     {"issued_at", to_qstring(report->issued_at)},
                     {"content_sha256", to_qstring(report->content_sha256)},
                     {"signer", to_qstring(report->signer_subject)},
+                    {"earlier_key", report->earlier_key},
                     {"problems", problems}});
     } else if (ok) {
         context.out << path << ": intact: certificate " << to_qstring(report->number) << " issued "
                     << to_qstring(report->issued_at) << ", signed by "
-                    << to_qstring(report->signer_subject) << '\n';
+                    << to_qstring(report->signer_subject)
+                    << (report->earlier_key ? " (a key the laboratory has since replaced)" : "")
+                    << '\n';
     } else {
         for (const std::string& p : report->problems) {
             context.err << path << ": " << to_qstring(p) << '\n';

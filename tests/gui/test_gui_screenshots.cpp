@@ -29,14 +29,13 @@
 #include <triaxcal/ui/language.hpp>
 #include <triaxcal/ui/main_window.hpp>
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QImage>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
-#include <QMenu>
-#include <QMenuBar>
 #include <QPalette>
 #include <QPushButton>
 #include <QScopeGuard>
@@ -366,9 +365,9 @@ private slots:
             session::demo_password, QDateTime::currentDateTimeUtc());
         QVERIFY2(performed, performed ? "" : performed.error().message.c_str());
         // Sign out (Session → Sign out) and in again as the demo metrologist.
-        QMenu* session_menu = window.menuBar()->actions().value(0)->menu();
-        QVERIFY(session_menu && !session_menu->actions().isEmpty());
-        session_menu->actions().front()->trigger();
+        auto* sign_out = window.findChild<QAction*>(QStringLiteral("signOutAction"));
+        QVERIFY(sign_out);
+        sign_out->trigger();
         QVERIFY(!context.user());
         user->clear();
         password->clear();

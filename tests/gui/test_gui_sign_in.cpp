@@ -4,20 +4,26 @@
 // create an operator whose creation then shows in the audit trail, while refusing an operator.
 #include "audit_view.hpp"
 #include "first_start_page.hpp"
+#include "password_dialog.hpp"
 #include "sign_in_page.hpp"
 #include "users_page.hpp"
 
 #include <triaxcal/session/auth.hpp>
 #include <triaxcal/store/laboratory.hpp>
 #include <triaxcal/ui/app_context.hpp>
+#include <triaxcal/ui/main_window.hpp>
 
+#include <QAction>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QPointer>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStandardItemModel>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -289,6 +295,72 @@ private slots:
         QVERIFY(!refusal->isVisible());
         QVERIFY(table->isVisible());
         QCOMPARE(table->model()->rowCount(), 2);
+    }
+
+    // Session → Change my password: an operator (who cannot open Users) changes their own,
+    // with the old one; a wrong old password, two different new ones and a weak one are refused
+    // in the dialog, which stays open; the new one then signs in and the old one no longer does.
+    void an_operator_changes_their_own_password() {
+        with_administrator();
+        auto hash = session::hash_password("operator pass 42");
+        QVERIFY(hash);
+        store::User op;
+        op.username = "olga";
+        op.full_name = "Olga Operator";
+        auto added =
+            session::add_user(db(), store::find_user(db(), "admin")->value().id, op, *hash);
+        QVERIFY(added);
+        context_->set_user(*added);
+
+        MainWindow window(*context_);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* action = window.findChild<QAction*>(QStringLiteral("changePasswordAction"));
+        QVERIFY(action);
+        action->trigger();
+        auto* dialog = window.findChild<PasswordDialog*>();
+        QVERIFY(dialog);
+        QTRY_VERIFY(dialog->isVisible());
+        auto* current = child<QLineEdit>(*dialog, "currentPassword");
+        auto* fresh = child<QLineEdit>(*dialog, "newPassword");
+        auto* repeat = child<QLineEdit>(*dialog, "repeatPassword");
+        auto* error = child<QLabel>(*dialog, "passwordError");
+        auto* buttons = dialog->findChild<QDialogButtonBox*>();
+        QVERIFY(current && fresh && repeat && error && buttons);
+        QCOMPARE(fresh->echoMode(), QLineEdit::Password);
+        const auto submit = [&](const char* old_password, const char* new_password,
+                                const char* repeated) {
+            for (QLineEdit* field : {current, fresh, repeat}) {
+                field->clear();
+            }
+            QTest::keyClicks(current, QLatin1String(old_password));
+            QTest::keyClicks(fresh, QLatin1String(new_password));
+            QTest::keyClicks(repeat, QLatin1String(repeated));
+            QTest::mouseClick(buttons->button(QDialogButtonBox::Ok), Qt::LeftButton);
+        };
+
+        submit("operator pass 42", "a new pass phrase", "a new pass phrasf");
+        QVERIFY(error->isVisible());
+        QVERIFY2(error->text().contains(QStringLiteral("differ")), qPrintable(error->text()));
+        submit("operator pass 42", "short", "short");
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog->busy(), hash_timeout_ms);
+        QVERIFY2(error->text().contains(QStringLiteral("at least 10")), qPrintable(error->text()));
+        submit("not my password", "a new pass phrase", "a new pass phrase");
+        QTRY_VERIFY_WITH_TIMEOUT(!dialog->busy(), hash_timeout_ms);
+        QVERIFY(dialog->isVisible());
+        QVERIFY(error->isVisible());
+        QVERIFY(session::sign_in(db(), "olga", "operator pass 42",
+                                 QDateTime::currentDateTimeUtc())); // nothing changed yet
+
+        QPointer<PasswordDialog> open = dialog;
+        submit("operator pass 42", "a new pass phrase", "a new pass phrase");
+        QTRY_VERIFY_WITH_TIMEOUT(open.isNull(), hash_timeout_ms); // accepted and deleted
+        QVERIFY2(window.statusBar()->currentMessage().contains(QStringLiteral("changed")),
+                 qPrintable(window.statusBar()->currentMessage()));
+        QVERIFY(
+            session::sign_in(db(), "olga", "a new pass phrase", QDateTime::currentDateTimeUtc()));
+        QVERIFY(
+            !session::sign_in(db(), "olga", "operator pass 42", QDateTime::currentDateTimeUtc()));
     }
 };
 

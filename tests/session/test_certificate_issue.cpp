@@ -4,10 +4,10 @@
 // refusing one changed byte, `db check` seeing a changed row, the content stating the records,
 // a reissue superseding the old certificate, and the issue refused while an item is missing.
 #include "certificate_lab.hpp"
-
 #include "result_checks.hpp"
 
 #include <triaxcal/report/dcc.hpp>
+#include <triaxcal/report/lab_key.hpp>
 #include <triaxcal/session/certificate_issue.hpp>
 #include <triaxcal/session/review.hpp>
 #include <triaxcal/store/check.hpp>
@@ -89,9 +89,7 @@ class TestCertificateIssue : public QObject {
     CertificateLab lab(bool with_customer = true) { return labs_.make(with_customer); }
 
 private slots:
-    void initTestCase() {
-        QVERIFY(labs_.init());
-    }
+    void initTestCase() { QVERIFY(labs_.init()); }
 
     void an_approved_calibration_is_issued_signed_and_verifiable() {
         CertificateLab l = lab();
@@ -131,7 +129,8 @@ private slots:
         for (std::size_t i = 0; i < results->size(); ++i) {
             for (int k = 0; k < 3; ++k) {
                 QCOMPARE(content->results[i].S[static_cast<std::size_t>(k)], (*results)[i].S(k, k));
-                QCOMPARE(content->results[i].U[static_cast<std::size_t>(k)], (*results)[i].U_S(k, k));
+                QCOMPARE(content->results[i].U[static_cast<std::size_t>(k)],
+                         (*results)[i].U_S(k, k));
             }
             const double ratio = 100.0 * (*results)[i].S(0, 1) / (*results)[i].S(0, 0);
             QCOMPARE(content->results[i].transverse_percent[0][0], ratio);
@@ -168,10 +167,11 @@ private slots:
         QVERIFY2(lint.exit_code == 0, qPrintable(lint.output));
         write_file(labs_.path(QStringLiteral("lab.pem")),
                    QByteArray::fromStdString(key->certificate_pem));
-        const Tool xmlsec = run_tool(QStringLiteral(TRIAXCAL_XMLSEC1),
-                                     {QStringLiteral("--verify"), QStringLiteral("--enabled-reference-uris"),
-                  QStringLiteral("empty"), QStringLiteral("--trusted-pem"),
-                                      labs_.path(QStringLiteral("lab.pem")), xml.fileName()});
+        const Tool xmlsec =
+            run_tool(QStringLiteral(TRIAXCAL_XMLSEC1),
+                     {QStringLiteral("--verify"), QStringLiteral("--enabled-reference-uris"),
+                      QStringLiteral("empty"), QStringLiteral("--trusted-pem"),
+                      labs_.path(QStringLiteral("lab.pem")), xml.fileName()});
         QVERIFY2(xmlsec.exit_code == 0, qPrintable(xmlsec.output));
         const Tool pdfsig = run_tool(QStringLiteral(TRIAXCAL_PDFSIG), {pdf.fileName()});
         QVERIFY2(pdfsig.output.contains(QStringLiteral("Signature is Valid")),
@@ -224,11 +224,11 @@ private slots:
         QSqlQuery q(db.connection());
         QVERIFY(!q.exec(QStringLiteral("UPDATE certificates SET content_json = '{}' WHERE id = %1")
                             .arg(first->certificate.id)));
-        QVERIFY(!q.exec(QStringLiteral("DELETE FROM certificates WHERE id = %1")
-                            .arg(first->certificate.id)));
+        QVERIFY(!q.exec(
+            QStringLiteral("DELETE FROM certificates WHERE id = %1").arg(first->certificate.id)));
         // A new draft needs to supersede it, with a reason.
-        auto plain = session::prepare_certificate_draft(db, l.operator_id,
-                                                        draft_request(l.session_id));
+        auto plain =
+            session::prepare_certificate_draft(db, l.operator_id, draft_request(l.session_id));
         QVERIFY(!plain.ok());
         QVERIFY2(contains(plain.error().message, "a correction is a reissue"),
                  plain.error().message.c_str());
@@ -330,11 +330,65 @@ private slots:
         OK(session::laboratory_key(*l.db));
     }
 
+    // A laboratory that installs a new key (its CA's, say) keeps what it issued before
+    // verifiable: the replaced certificate is kept and verify accepts it, saying so.
+    void a_key_change_keeps_earlier_certificates_verifiable() {
+        CertificateLab l = lab();
+        store::Database& db = *l.db;
+        auto first = session::ensure_laboratory_key(db, lab_actor);
+        OK(first);
+        approve(l, draft_request(l.session_id));
+        auto issued = session::issue_certificate(db, l.metrologist_id, l.session_id, *first);
+        OK(issued);
+
+        QTemporaryDir keys;
+        const auto install_new_key = [&](const char* name) -> report::LabKey {
+            auto key = report::create_self_signed_lab_key({name, "Full laboratory", 365});
+            if (!key) {
+                qFatal("%s", key.error().message.c_str());
+            }
+            const QString file = keys.filePath(QLatin1String(name) + QStringLiteral(".pem"));
+            write_file(file, QByteArray::fromStdString(key->private_key_pem));
+            auto ok = session::install_laboratory_key(db, lab_actor, file, key->certificate_pem);
+            if (!ok) {
+                qFatal("%s", ok.error().message.c_str());
+            }
+            return *key;
+        };
+        const report::LabKey second = install_new_key("second key");
+        for (const QByteArray& file : {issued->pdf, issued->xml}) {
+            auto v = session::verify_certificate_file(db, file);
+            OK(v);
+            QVERIFY2(v->intact, v->problems.empty() ? "" : v->problems.front().c_str());
+            QVERIFY(v->earlier_key);
+        }
+        auto earlier = session::earlier_laboratory_certificates(db);
+        OK(earlier);
+        QCOMPARE(*earlier, std::vector<std::string>{first->certificate_pem});
+        // The same certificate installed again is not "earlier"; a third key keeps both, newest
+        // first.
+        const QString again = keys.filePath(QStringLiteral("second-again.pem"));
+        write_file(again, QByteArray::fromStdString(second.private_key_pem));
+        OK(session::install_laboratory_key(db, lab_actor, again, second.certificate_pem));
+        QCOMPARE(*session::earlier_laboratory_certificates(db),
+                 std::vector<std::string>{first->certificate_pem});
+        install_new_key("third key");
+        QCOMPARE(*session::earlier_laboratory_certificates(db),
+                 (std::vector<std::string>{second.certificate_pem, first->certificate_pem}));
+        auto v = session::verify_certificate_file(db, issued->xml);
+        OK(v);
+        QVERIFY(v->intact && v->earlier_key);
+    }
+
     void missing_items_refuse_the_certificate_naming_them_data() {
         QTest::addColumn<int>("which");
         QTest::addColumn<QString>("named");
-        QTest::newRow("customer") << 0 << QStringLiteral("the customer's name (ISO/IEC 17025:2017 §7.8.2.1 e)");
-        QTest::newRow("date of receipt") << 1 << QStringLiteral("the date of receipt of the item (ISO/IEC 17025:2017 §7.8.2.1 h)");
+        QTest::newRow("customer") << 0
+                                  << QStringLiteral(
+                                         "the customer's name (ISO/IEC 17025:2017 §7.8.2.1 e)");
+        QTest::newRow("date of receipt")
+            << 1
+            << QStringLiteral("the date of receipt of the item (ISO/IEC 17025:2017 §7.8.2.1 h)");
         QTest::newRow("condition") << 2 << QStringLiteral("the condition of the item on receipt");
         QTest::newRow("laboratory address") << 3 << QStringLiteral("the laboratory's address");
     }
@@ -355,7 +409,8 @@ private slots:
         }
         auto draft = session::prepare_certificate_draft(db, l.operator_id, request);
         QVERIFY(!draft.ok());
-        QVERIFY2(contains(draft.error().message, named.toStdString()), draft.error().message.c_str());
+        QVERIFY2(contains(draft.error().message, named.toStdString()),
+                 draft.error().message.c_str());
         QVERIFY(!session::review_status(db, l.session_id)->draft);
     }
 };

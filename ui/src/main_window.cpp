@@ -5,6 +5,7 @@
 #include "first_start_page.hpp"
 #include "guide_viewer.hpp"
 #include "home_page.hpp"
+#include "password_dialog.hpp"
 #include "planes_page.hpp"
 #include "references_page.hpp"
 #include "results_page.hpp"
@@ -116,7 +117,11 @@ void MainWindow::build() {
     qDeleteAll(menuBar()->findChildren<QMenu*>(QString(), Qt::FindDirectChildrenOnly));
     menuBar()->clear();
     auto* session_menu = menuBar()->addMenu(tr("&Session"));
-    session_menu->addAction(tr("Sign &out"), this, &MainWindow::sign_out);
+    auto* password =
+        session_menu->addAction(tr("Change my &password…"), this, &MainWindow::change_password);
+    password->setObjectName(QStringLiteral("changePasswordAction"));
+    session_menu->addAction(tr("Sign &out"), this, &MainWindow::sign_out)
+        ->setObjectName(QStringLiteral("signOutAction"));
     session_menu->addAction(tr("&Quit"), this, &QWidget::close);
     build_help_menu();
 
@@ -304,6 +309,18 @@ void MainWindow::show_signed_in_status() {
             tr("Signed in as %1 (%2)")
                 .arg(QString::fromStdString(user->full_name), role_name(user->role).toLower()));
     }
+}
+
+void MainWindow::change_password() {
+    if (!context_.user()) {
+        statusBar()->showMessage(tr("Sign in first: you change your own password."));
+        return;
+    }
+    auto* dialog = new PasswordDialog(context_, this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    connect(dialog, &PasswordDialog::changed, this,
+            [this] { statusBar()->showMessage(tr("Your password was changed.")); });
+    dialog->open();
 }
 
 void MainWindow::sign_out() {

@@ -245,8 +245,8 @@ void ReviewPage::run_preview(const QString& progress, const QString& caption, Wo
             if (pdf) {
                 preview_->show_pdf(*pdf, caption);
             } else {
-                preview_->show_message(
-                    ReviewPage::tr("The certificate cannot be shown: %1").arg(sentence(pdf.error())));
+                preview_->show_message(ReviewPage::tr("The certificate cannot be shown: %1")
+                                           .arg(sentence(pdf.error())));
             }
         });
     keep_thread(preview_job_);
@@ -551,9 +551,14 @@ void ReviewPage::verify_file(const QString& path) {
                     tr("%1 is intact, but certificate %2 was superseded by %3: use that one.")
                         .arg(name, number, QString::fromStdString(report->superseded_by)));
             } else {
-                verify_result_->setText(tr("%1 is intact: certificate %2, issued %3, signed by %4.")
-                                            .arg(name, number, shown_utc(report->issued_at),
-                                                 QString::fromStdString(report->signer_subject)));
+                QString text = tr("%1 is intact: certificate %2, issued %3, signed by %4.")
+                                   .arg(name, number, shown_utc(report->issued_at),
+                                        QString::fromStdString(report->signer_subject));
+                if (report->earlier_key) {
+                    text += QLatin1Char(' ') +
+                            tr("It was signed with a key the laboratory has since replaced.");
+                }
+                verify_result_->setText(text);
             }
         });
 }

@@ -17,7 +17,9 @@
 #include <QJsonObject>
 #include <QSaveFile>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace triaxcal::session {
 
@@ -408,10 +410,26 @@ Result<VerifyReport> verify_certificate_file(store::Database& db, const QByteArr
         return lab.error();
     }
     if (!signer_pem.empty()) {
-        auto signer = report::summarize_certificate(signer_pem);
-        auto ours = *lab ? report::summarize_certificate(**lab) : Result<report::CertificateSummary>(
-                                                                     make_error("no key"));
-        if (!signer || !ours || signer->fingerprint_sha256 != ours->fingerprint_sha256) {
+        // The laboratory's current key, or one it replaced: a key change does not make the
+        // certificates issued before it unverifiable.
+        auto earlier = earlier_laboratory_certificates(db);
+        if (!earlier) {
+            return earlier.error();
+        }
+        const auto fingerprint = [](const std::string& pem) -> std::optional<std::string> {
+            auto summary = report::summarize_certificate(pem);
+            return summary ? std::optional<std::string>(summary->fingerprint_sha256)
+                           : std::nullopt;
+        };
+        const auto signer = fingerprint(signer_pem);
+        const bool current = signer && *lab && fingerprint(**lab) == signer;
+        const bool replaced =
+            signer && !current &&
+            std::any_of(earlier->begin(), earlier->end(),
+                        [&](const std::string& pem) { return fingerprint(pem) == signer; });
+        if (replaced) {
+            report.earlier_key = true;
+        } else if (!current) {
             report.problems.push_back(
                 "it is not signed with this laboratory's key (signer: " + report.signer_subject +
                 ")");

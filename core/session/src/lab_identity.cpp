@@ -6,9 +6,12 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
+
+#include <algorithm>
 
 namespace triaxcal::session {
 
@@ -19,6 +22,7 @@ constexpr std::string_view identity_key = "signing_identity";
 struct Identity {
     std::string certificate_pem;
     QString key_file;
+    std::vector<std::string> earlier_certificates; ///< newest first
 };
 
 // A key in the database's folder (the one the simulated bench makes beside it, or one installed
@@ -33,7 +37,7 @@ QString stored_key_path(const store::Database& db, const QString& key_file) {
     const QString absolute = QFileInfo(key_file).absoluteFilePath();
     const QString relative = database_folder(db).relativeFilePath(absolute);
     return relative.startsWith(QLatin1String("../")) || QDir::isAbsolutePath(relative) ? absolute
-                                                                                      : relative;
+                                                                                       : relative;
 }
 
 QString resolved_key_path(const store::Database& db, const QString& stored) {
@@ -56,12 +60,44 @@ Result<std::optional<Identity>> read_identity(store::Database& db) {
         return make_error("setting signing_identity: expected certificate_pem and key_file; "
                           "install the laboratory key again");
     }
-    return std::optional<Identity>{Identity{pem.toStdString(), resolved_key_path(db, file)}};
+    Identity id{pem.toStdString(), resolved_key_path(db, file), {}};
+    for (const QJsonValue& earlier : o.value(QStringLiteral("earlier_certificates")).toArray()) {
+        if (earlier.isString() && !earlier.toString().isEmpty()) {
+            id.earlier_certificates.push_back(earlier.toString().toStdString());
+        }
+    }
+    return std::optional<Identity>{std::move(id)};
 }
 
+/// Saves `id` as the laboratory's identity. The certificate it replaces, if another, joins the
+/// earlier ones (newest first, each once), so what was signed with it still verifies.
 Result<bool> save_identity(store::Database& db, const store::Actor& actor, const Identity& id) {
-    const QJsonObject o{{"certificate_pem", QString::fromStdString(id.certificate_pem)},
-                        {"key_file", stored_key_path(db, id.key_file)}};
+    auto current = read_identity(db);
+    if (!current) {
+        return current.error();
+    }
+    std::vector<std::string> earlier;
+    if (*current) {
+        const auto keep = [&](const std::string& pem) {
+            if (pem != id.certificate_pem &&
+                std::find(earlier.begin(), earlier.end(), pem) == earlier.end()) {
+                earlier.push_back(pem);
+            }
+        };
+        keep((*current)->certificate_pem);
+        for (const std::string& pem : (*current)->earlier_certificates) {
+            keep(pem);
+        }
+    }
+    QJsonArray earlier_json;
+    for (const std::string& pem : earlier) {
+        earlier_json.append(QString::fromStdString(pem));
+    }
+    QJsonObject o{{"certificate_pem", QString::fromStdString(id.certificate_pem)},
+                  {"key_file", stored_key_path(db, id.key_file)}};
+    if (!earlier_json.isEmpty()) {
+        o.insert(QStringLiteral("earlier_certificates"), earlier_json);
+    }
     return store::set_setting(db, actor, identity_key,
                               QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString());
 }
@@ -74,6 +110,14 @@ Result<std::optional<std::string>> laboratory_certificate(store::Database& db) {
         return id.error();
     }
     return *id ? std::optional<std::string>((*id)->certificate_pem) : std::nullopt;
+}
+
+Result<std::vector<std::string>> earlier_laboratory_certificates(store::Database& db) {
+    auto id = read_identity(db);
+    if (!id) {
+        return id.error();
+    }
+    return *id ? (*id)->earlier_certificates : std::vector<std::string>{};
 }
 
 Result<report::LabKey> laboratory_key(store::Database& db) {
@@ -135,7 +179,7 @@ Result<report::LabKey> ensure_laboratory_key(store::Database& db, const store::A
     }
     store::Actor a = actor;
     a.reason = "laboratory signing key created (self-signed): " + a.reason;
-    if (auto saved = save_identity(db, a, {key->certificate_pem, path}); !saved) {
+    if (auto saved = save_identity(db, a, {key->certificate_pem, path, {}}); !saved) {
         return saved.error();
     }
     return *key;
@@ -152,7 +196,7 @@ Result<bool> install_laboratory_key(store::Database& db, const store::Actor& act
     if (auto ok = report::check_lab_key(key); !ok) {
         return make_error(key_file.toStdString() + ": " + ok.error().message);
     }
-    return save_identity(db, actor, {certificate_pem, key_file});
+    return save_identity(db, actor, {certificate_pem, key_file, {}});
 }
 
 } // namespace triaxcal::session

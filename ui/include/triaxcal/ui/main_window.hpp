@@ -81,6 +81,8 @@ private:
     void signed_in();
     void show_signed_in_status();
     void sign_out();
+    /// Session → Change my password: the signed-in user's own, with the old one.
+    void change_password();
     void build_help_menu();
     /// F1 (QKeySequence::HelpContents) on the guide of the signed-in user's role.
     void update_help_shortcut();

@@ -89,7 +89,8 @@ Result<IssuedFiles> issue_certificate(store::Database& db, std::int64_t by_user_
 
 /// Writes `dir`/`base`.pdf and `dir`/`base`.xml of an issued certificate from the raw folder.
 Result<bool> export_certificate(store::Database& db, const store::Certificate& certificate,
-                                const QString& dir, const QString& base = QStringLiteral("certificate"));
+                                const QString& dir,
+                                const QString& base = QStringLiteral("certificate"));
 
 enum class FileKind { pdf, dcc };
 
@@ -100,8 +101,9 @@ struct VerifyReport {
     std::string issued_at;
     std::string content_sha256;
     std::string signer_subject;
-    std::string superseded_by; ///< the certificate that replaced it, when superseded
-    bool intact = false;       ///< signature valid, file and content as recorded, lab's key
+    std::string superseded_by;         ///< the certificate that replaced it, when superseded
+    bool intact = false;               ///< signature valid, file and content as recorded, lab's key
+    bool earlier_key = false;          ///< signed with a key the laboratory has since replaced
     std::vector<std::string> problems; ///< what is wrong, each naming what to do
 };
 

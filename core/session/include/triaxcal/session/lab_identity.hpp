@@ -1,8 +1,9 @@
 // The laboratory's signing identity in the database: the X.509 certificate (public) in the
 // setting "signing_identity", with the path of its private key file (PEM, readable by its owner
-// only). On the simulated default, ensure_laboratory_key creates a key and a self-signed
-// certificate naming the laboratory on first start; a laboratory installs its own with
-// install_laboratory_key (e.g. one issued by its organisation's CA).
+// only) and the certificates of the keys it replaced. On the simulated default,
+// ensure_laboratory_key creates a key and a self-signed certificate naming the laboratory on first
+// start; a laboratory installs its own with install_laboratory_key (e.g. one issued by its
+// organisation's CA).
 #pragma once
 
 #include <triaxcal/engine/result.hpp>
@@ -13,11 +14,17 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace triaxcal::session {
 
 /// The laboratory's certificate (PEM), or nothing before a key exists.
 Result<std::optional<std::string>> laboratory_certificate(store::Database& db);
+
+/// The laboratory's certificates before the current one, newest first: installing a new key
+/// keeps the certificate it replaces here, so the certificates issued with the earlier key
+/// still verify (verify_certificate_file) after a key change.
+Result<std::vector<std::string>> earlier_laboratory_certificates(store::Database& db);
 
 /// The key and certificate; an error says what is missing (no key yet, the key file unreadable,
 /// the key not matching the certificate).
