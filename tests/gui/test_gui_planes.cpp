@@ -10,9 +10,11 @@
 #include "characterisation_wizard.hpp"
 #include "aim_view.hpp"
 #include "devices_page.hpp"
+#include "drawing.hpp"
 #include "plane_plots.hpp"
 #include "planes_page.hpp"
 
+#include <triaxcal/engine/frames.hpp>
 #include <triaxcal/session/auth.hpp>
 #include <triaxcal/session/demo.hpp>
 #include <triaxcal/store/laboratory.hpp>
@@ -186,6 +188,31 @@ class TestGuiPlanes : public QObject {
     }
 
 private slots:
+    // The mounting and aiming drawings orient the plane as the engine's frames do (METHOD.md §2):
+    // the normal the operator sees is z_M and down the slope is x_M at ω = 0, both taken from
+    // engine::rotation_matrix, not from the drawing code. A plane drawn rising towards +x′ had
+    // the operator mount it the other way round from the model.
+    void the_drawings_orient_the_plane_as_the_engine_does() {
+        for (double tilt : {15.0, 35.0, 55.0, 75.0}) {
+            const double a = tilt * std::numbers::pi / 180.0;
+            const QPointF base(200.0, 300.0);
+            const WedgeSide side = wedge_side(base, 100.0, a);
+            const Eigen::Matrix3d r = engine::rotation_matrix(a, 0.0);
+            // Screen (x right, y down) to the table's (x′, z′): (x, −y).
+            QVERIFY(std::abs(side.normal.x() - r(0, 2)) < 1e-12);
+            QVERIFY(std::abs(-side.normal.y() - r(2, 2)) < 1e-12);
+            QVERIFY(std::abs(side.down.x() - r(0, 0)) < 1e-12);
+            QVERIFY(std::abs(-side.down.y() - r(2, 0)) < 1e-12);
+            // The surface runs from the crest down to the foot, which stands on the table.
+            const QPointF surface = side.foot - side.crest;
+            QVERIFY(std::abs(surface.x() - 200.0 * side.down.x()) < 1e-9);
+            QVERIFY(std::abs(surface.y() - 200.0 * side.down.y()) < 1e-9);
+            QVERIFY(side.crest.y() < base.y());
+            QCOMPARE(side.foot.y(), base.y());
+            QCOMPARE(side.corner, QPointF(side.crest.x(), base.y()));
+        }
+    }
+
     void init() {
         dir_.emplace();
         const QString path = dir_->filePath(QStringLiteral("lab.db"));

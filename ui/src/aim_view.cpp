@@ -72,17 +72,19 @@ void AimView::paintEvent(QPaintEvent*) {
     const double w = width() / 2.0, h = height();
     const double s = std::min(w, h) * 0.3;
 
-    // Side view: the table, the wedge rising by α along x′, the target half way up.
+    // Side view: the table, the wedge tilted by α descending along +x′ as the engine has it
+    // (drawing.hpp), the target half way along its surface.
     const QPointF base(w * 0.55, h * 0.75);
     p.setPen(QPen(ink, 1.5));
     p.drawLine(QPointF(w * 0.05, base.y()), QPointF(w * 0.95, base.y()));
-    const double a = tilt_deg_ * deg;
-    const QPointF along(std::cos(a), -std::sin(a));
-    const QPointF foot(base.x() - s * std::cos(a), base.y());
-    const QPointF crest = foot + 2 * s * along;
+    const WedgeSide side = wedge_side(base, s, tilt_deg_ * deg);
     p.setBrush(pal.brush(QPalette::Button));
-    p.drawPolygon(QPolygonF{foot, crest, QPointF(crest.x(), base.y())});
-    const QPointF target = foot + s * along;
+    p.drawPolygon(QPolygonF{side.crest, side.foot, side.corner});
+    // Along x′ the beam meets the plane's tall vertical face (facing −x′, on the left); along
+    // z′ and y′ the middle of its surface.
+    const QPointF target = axis_ == rig::TableAxis::x
+                               ? QPointF(side.crest.x(), 0.5 * (side.crest.y() + side.corner.y()))
+                               : side.crest + s * side.down;
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawEllipse(target, 5.0, 5.0);
     const QPointF o(w * 0.1, h * 0.2);

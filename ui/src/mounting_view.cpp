@@ -42,27 +42,27 @@ void MountingView::paintEvent(QPaintEvent*) {
     const double w = width() / 2.0, h = height();
     const double s = std::min(w, h) * 0.36; // the plane's half length
 
-    // Side view: the table, the plane rising by α, the sensor block on it.
+    // Side view: the table, the plane tilted by α, the sensor block on it.
     const QPointF base(w * 0.5, h * 0.78);
     p.setPen(QPen(ink, 1.5));
     p.drawLine(QPointF(w * 0.08, base.y()), QPointF(w * 0.92, base.y()));
     p.drawText(QRectF(0, h - 22, w, 20), Qt::AlignCenter,
                tr("Side view, tilt α = %1°").arg(tilt_deg_));
-    const double a = tilt_deg_ * deg;
-    const QPointF along(std::cos(a), -std::sin(a)), normal(-std::sin(a), -std::cos(a));
-    // The wedge stands on the table: its foot on the left, its top above its right corner.
-    const QPointF foot(base.x() - s * std::cos(a), base.y());
-    const QPointF crest = foot + 2 * s * along;
-    QPolygonF wedge{foot, crest, QPointF(crest.x(), base.y())};
+    // The wedge stands on the table, high on the left: its surface descends along +x′ and the
+    // sensor's z leans towards +x′ (drawing.hpp, METHOD.md §2).
+    const WedgeSide side = wedge_side(base, s, tilt_deg_ * deg);
+    const QPointF down = side.down, normal = side.normal;
+    QPolygonF wedge{side.crest, side.foot, side.corner};
     p.setBrush(pal.brush(QPalette::Button));
     p.drawPolygon(wedge);
-    const QPointF centre = foot + s * along;
-    QPolygonF block{centre - 0.18 * s * along, centre + 0.18 * s * along,
-                    centre + 0.18 * s * along + 0.18 * s * normal,
-                    centre - 0.18 * s * along + 0.18 * s * normal};
-    // The plane's x' runs up the slope.
-    draw_arrow(p, foot + 0.15 * s * along - 0.1 * s * normal,
-               foot + 0.7 * s * along - 0.1 * s * normal, grey, QStringLiteral("x′"), 2.0, 9.0);
+    const QPointF centre = side.crest + s * down;
+    QPolygonF block{centre - 0.18 * s * down, centre + 0.18 * s * down,
+                    centre + 0.18 * s * down + 0.18 * s * normal,
+                    centre - 0.18 * s * down + 0.18 * s * normal};
+    // Down the slope is +x′ (and the sensor's x at ω = 0).
+    draw_arrow(p, side.crest + 0.15 * s * down - 0.1 * s * normal,
+               side.crest + 0.7 * s * down - 0.1 * s * normal, grey, QStringLiteral("x′"), 2.0,
+               9.0);
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawPolygon(block);
     // Table axes (grey) and the sensor's z (normal to the plane).
@@ -72,7 +72,7 @@ void MountingView::paintEvent(QPaintEvent*) {
     const QPointF top = centre + 0.18 * s * normal;
     draw_arrow(p, top, top + 0.55 * s * normal, z_colour, QStringLiteral("z"), 2.0, 9.0);
 
-    // Top view: the plane's outline, x' up the slope, the sensor turned by ω.
+    // Top view: the plane's outline (x′ down its slope), the sensor turned by ω.
     const QPointF c(w * 1.5, h * 0.45);
     p.setPen(QPen(ink, 1.5));
     p.setBrush(pal.brush(QPalette::Button));
