@@ -20,7 +20,7 @@ set_tests_properties(package_deb PROPERTIES FIXTURES_SETUP triaxcal_deb LABELS p
 
 add_test(NAME package_contents
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_package.sh ${_package_dir} ${PROJECT_VERSION}
-            ${CMAKE_CURRENT_SOURCE_DIR}/expected-files.txt)
+            ${CMAKE_CURRENT_SOURCE_DIR}/expected-files.txt ${PROJECT_SOURCE_DIR})
 set_tests_properties(package_contents PROPERTIES FIXTURES_REQUIRED triaxcal_deb LABELS package
     TIMEOUT 600)
 

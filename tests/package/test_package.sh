@@ -6,14 +6,16 @@
 # a whole `demo` calibration with its certificates verified, the workbench on an installed
 # example, the desktop application's --version (offscreen).
 #
-# Usage: test_package.sh PACKAGE_DIR VERSION EXPECTED_FILES
+# Usage: test_package.sh PACKAGE_DIR VERSION EXPECTED_FILES SOURCE_DIR
 #   PACKAGE_DIR     where cpack wrote triaxcal_<version>_<arch>.deb
 #   EXPECTED_FILES  the package's file list (tests/package/expected-files.txt), screenshots apart
+#   SOURCE_DIR      the project, which the installed command-line programs must not name
 set -uo pipefail
 
 package_dir=$1
 version=$2
 expected_files=$3
+source_dir=$4
 
 failures=0
 fail() {
@@ -79,6 +81,15 @@ for binary in "$root"/usr/bin/*; do
     done < <(readelf -d "$binary" | sed -n 's/.*(NEEDED).*\[\(.*\)\]/\1/p')
 done
 pass "every linked library's package is in Depends"
+
+# The command-line programs name nothing of the source or build tree (a test-data path, say):
+# they run from the installed files alone. (The desktop application names the source tree's
+# docs folder as its last place to look for the guides, after the installed one.)
+for binary in triaxcal-cli triaxcal-txb-emulator; do
+    if strings "$root/usr/bin/$binary" | grep -F -- "$source_dir" > "$scratch/paths.txt"; then
+        fail "$binary names the source tree: $(head -n 3 "$scratch/paths.txt")"
+    fi
+done
 
 # --- file list -----------------------------------------------------------------------------
 actual=$(cd "$root" && find . -type f | sed 's|^\./|/|' | grep -v '^/usr/share/triaxcal/docs/screenshots/' | sort)
