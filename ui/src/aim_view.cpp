@@ -80,11 +80,9 @@ void AimView::paintEvent(QPaintEvent*) {
     const WedgeSide side = wedge_side(base, s, tilt_deg_ * deg);
     p.setBrush(pal.brush(QPalette::Button));
     p.drawPolygon(QPolygonF{side.crest, side.foot, side.corner});
-    // Along x′ the beam meets the plane's tall vertical face (facing −x′, on the left); along
-    // z′ and y′ the middle of its surface.
-    const QPointF target = axis_ == rig::TableAxis::x
-                               ? QPointF(side.crest.x(), 0.5 * (side.crest.y() + side.corner.y()))
-                               : side.crest + s * side.down;
+    // The target at the MEMS position, half way along the surface; the beam along x′ reaches it
+    // from the right, the open side of the slope.
+    const QPointF target = side.crest + s * side.down;
     p.setBrush(pal.brush(QPalette::Mid));
     p.drawEllipse(target, 5.0, 5.0);
     const QPointF o(w * 0.1, h * 0.2);
@@ -92,7 +90,7 @@ void AimView::paintEvent(QPaintEvent*) {
     draw_arrow(p, o, o + QPointF(0, -0.4 * s), grey, QStringLiteral("z′"));
     switch (axis_) {
     case rig::TableAxis::x:
-        laser(p, target - QPointF(1.6 * s, 0), target, false, beam, pal);
+        laser(p, target + QPointF(1.6 * s, 0), target, false, beam, pal);
         break;
     case rig::TableAxis::y:
         laser(p, target, target, true, beam, pal);
@@ -105,7 +103,8 @@ void AimView::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(0, h - 22, w, 20), Qt::AlignCenter,
                tr("Side view of %1, tilt α = %2°").arg(plane_).arg(tilt_deg_));
 
-    // Top view: the plane's outline, the target in its middle.
+    // Top view: the plane's outline, the target at the MEMS position in its middle; the beams
+    // come from where the side view has them (along x′ from the open, low side).
     const QPointF c(w * 1.5, h * 0.45);
     p.setPen(QPen(ink, 1.5));
     p.setBrush(pal.brush(QPalette::Button));
@@ -117,7 +116,7 @@ void AimView::paintEvent(QPaintEvent*) {
     draw_arrow(p, ot, ot + QPointF(0, -0.4 * s), grey, QStringLiteral("y′"));
     switch (axis_) {
     case rig::TableAxis::x:
-        laser(p, c - QPointF(1.5 * s, 0), c, false, beam, pal);
+        laser(p, c + QPointF(1.5 * s, 0), c, false, beam, pal);
         break;
     case rig::TableAxis::y:
         laser(p, c + QPointF(0, 1.1 * s), c, false, beam, pal);
