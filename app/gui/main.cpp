@@ -2,7 +2,6 @@
 // default that triaxcal-cli opens too: store::default_database_path()), uses the rig configuration
 // stored in it (the simulated rig when there is none) and shows the main window. On the simulated
 // bench it also gives the laboratory its certificate signing key on first start (lab_identity.hpp).
-// The window icon is the one built into triaxcal_ui (packaging/org.triaxcal.TriaxCal.svg).
 #include <triaxcal/session/lab_identity.hpp>
 #include <triaxcal/store/database.hpp>
 #include <triaxcal/store/laboratory.hpp>
@@ -95,10 +94,9 @@ int main(int argc, char** argv) {
     }
     QApplication app(argc, argv);
     name_the_application();
-    // The desktop's name for the running program (packaging/org.triaxcal.TriaxCal.desktop) and
-    // its icon, for every window (the taskbar, Wayland's window list).
+    // The desktop's name for the running program (packaging/org.triaxcal.TriaxCal.desktop), for
+    // the taskbar and Wayland's window list; MainWindow gives every window the icon.
     QGuiApplication::setDesktopFileName(QStringLiteral("org.triaxcal.TriaxCal"));
-    QApplication::setWindowIcon(triaxcal::ui::application_icon());
 
     // The language chosen in Settings (or the system's), before any window is made.
     triaxcal::ui::use_language(triaxcal::ui::chosen_language());

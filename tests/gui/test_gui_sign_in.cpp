@@ -266,6 +266,48 @@ private slots:
             session::sign_in(db(), "olga", "operator pass 42", QDateTime::currentDateTimeUtc()));
     }
 
+    // Users → Reset password: an administrator sets another user's password (no old one asked);
+    // a weak one is refused in the form, a good one signs in and the old one no longer does.
+    void administrator_resets_an_operators_password() {
+        with_administrator();
+        auto hash = session::hash_password("operator pass 42");
+        QVERIFY(hash);
+        store::User op;
+        op.username = "olga";
+        auto added =
+            session::add_user(db(), store::find_user(db(), "admin")->value().id, op, *hash);
+        QVERIFY(added);
+        context_->set_user(store::find_user(db(), "admin")->value());
+        UsersPage page(*context_);
+        page.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&page));
+        page.select_user(added->id);
+        QCOMPARE(page.selected_user_id().value_or(0), added->id);
+        auto* fresh = child<QLineEdit>(page, "resetPassword");
+        auto* repeat = child<QLineEdit>(page, "resetPasswordRepeat");
+        auto* reset = child<QPushButton>(page, "resetPasswordButton");
+        auto* error = child<QLabel>(page, "resetPasswordError");
+        QVERIFY(fresh && repeat && reset && error);
+
+        fresh->setText(QStringLiteral("short"));
+        repeat->setText(QStringLiteral("short"));
+        reset->click();
+        QTRY_VERIFY_WITH_TIMEOUT(!page.busy(), hash_timeout_ms);
+        QVERIFY2(error->text().contains(QStringLiteral("at least 10")), qPrintable(error->text()));
+
+        fresh->setText(QStringLiteral("a reset pass phrase"));
+        repeat->setText(QStringLiteral("a reset pass phrase"));
+        reset->click();
+        QVERIFY(page.busy());
+        QTRY_VERIFY_WITH_TIMEOUT(!page.busy(), hash_timeout_ms);
+        QVERIFY2(error->text().isEmpty() || !error->isVisible(), qPrintable(error->text()));
+        QVERIFY(fresh->text().isEmpty());
+        QVERIFY(
+            session::sign_in(db(), "olga", "a reset pass phrase", QDateTime::currentDateTimeUtc()));
+        QVERIFY(
+            !session::sign_in(db(), "olga", "operator pass 42", QDateTime::currentDateTimeUtc()));
+    }
+
     void operator_is_refused() {
         with_administrator();
         auto hash = session::hash_password("operator pass 42");

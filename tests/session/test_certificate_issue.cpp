@@ -154,6 +154,7 @@ private slots:
             OK(v);
             QVERIFY2(v->intact, v->problems.empty() ? "" : v->problems.front().c_str());
             QCOMPARE(v->number, issued->certificate.number);
+            QVERIFY(!v->earlier_key); // signed with the key in force
         }
 
         // Independent tools: the DCC against the official XSDs offline, its signature with the
@@ -362,19 +363,21 @@ private slots:
             QVERIFY2(v->intact, v->problems.empty() ? "" : v->problems.front().c_str());
             QVERIFY(v->earlier_key);
         }
-        auto earlier = session::earlier_laboratory_certificates(db);
-        OK(earlier);
-        QCOMPARE(*earlier, std::vector<std::string>{first->certificate_pem});
+        auto certificates = session::laboratory_certificates(db);
+        OK(certificates);
+        QCOMPARE(*certificates,
+                 (std::vector<std::string>{second.certificate_pem, first->certificate_pem}));
         // The same certificate installed again is not "earlier"; a third key keeps both, newest
         // first.
         const QString again = keys.filePath(QStringLiteral("second-again.pem"));
         write_file(again, QByteArray::fromStdString(second.private_key_pem));
         OK(session::install_laboratory_key(db, lab_actor, again, second.certificate_pem));
-        QCOMPARE(*session::earlier_laboratory_certificates(db),
-                 std::vector<std::string>{first->certificate_pem});
-        install_new_key("third key");
-        QCOMPARE(*session::earlier_laboratory_certificates(db),
+        QCOMPARE(*session::laboratory_certificates(db),
                  (std::vector<std::string>{second.certificate_pem, first->certificate_pem}));
+        const report::LabKey third = install_new_key("third key");
+        QCOMPARE(*session::laboratory_certificates(db),
+                 (std::vector<std::string>{third.certificate_pem, second.certificate_pem,
+                                           first->certificate_pem}));
         auto v = session::verify_certificate_file(db, issued->xml);
         OK(v);
         QVERIFY(v->intact && v->earlier_key);

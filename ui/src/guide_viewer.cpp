@@ -142,18 +142,6 @@ GuideViewer::GuideViewer(QWidget* parent) : QWidget(parent, Qt::Window) {
     resize(980, 760);
 }
 
-QString GuideViewer::guide_title(Guide guide) {
-    switch (guide) {
-    case Guide::operator_guide:
-        break;
-    case Guide::metrologist_guide:
-        return tr("Metrologist's guide");
-    case Guide::administrator_guide:
-        return tr("Administrator's guide");
-    }
-    return tr("Operator's guide");
-}
-
 void GuideViewer::show_guide(Guide guide) {
     show_file(guide_file_name(guide));
 }

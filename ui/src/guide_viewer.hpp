@@ -36,9 +36,6 @@ public:
     /// A window of its own (Qt::Window), owned by `parent`.
     explicit GuideViewer(QWidget* parent = nullptr);
 
-    /// The title of a guide, translated ("Operator's guide").
-    static QString guide_title(Guide guide);
-
     /// Shows the guide, found by find_guide(), or the folders looked in.
     void show_guide(Guide guide);
     /// Shows `file_name` (a Markdown file) from the guides' folders, or the folders looked in.

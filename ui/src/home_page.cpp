@@ -73,7 +73,11 @@ void HomePage::refresh() {
     const auto& user = context_.user();
     greeting_->setText(user ? tr("<h2>Welcome, %1</h2>").arg(q(user->full_name).toHtmlEscaped())
                             : tr("<h2>Welcome</h2>"));
-    refresh_getting_started();
+    // The bench as Settings saved it (the simulated rig when nothing was), read once: the
+    // checklist and the warnings say what to do on it.
+    const Result<rig::RigConfig> saved_bench = stored_rig_config(db);
+    const bool simulated_bench = !saved_bench || saved_bench->fully_simulated();
+    refresh_getting_started(saved_bench);
 
     resumable_->clear();
     store::SessionFilter open;
@@ -115,8 +119,6 @@ void HomePage::refresh() {
 
     warnings_->clear();
     const std::string today = db.today();
-    auto saved_bench = stored_rig_config(db);
-    const bool simulated_bench = !saved_bench || saved_bench->fully_simulated();
     auto due = store::list_reference_sensors_due(db, today, reference_warning_days);
     for (const auto& r : due ? *due : std::vector<store::ReferenceDue>{}) {
         const QString sensor = q(r.sensor.model + " " + r.sensor.serial);
@@ -255,7 +257,7 @@ void HomePage::set_step(Step step, bool done, const QString& detail) {
     row.detail->setText(detail);
 }
 
-void HomePage::refresh_getting_started() {
+void HomePage::refresh_getting_started(const Result<rig::RigConfig>& bench) {
     store::Database& db = context_.db();
     store::SessionFilter completed;
     completed.states = {store::SessionState::completed};
@@ -277,7 +279,6 @@ void HomePage::refresh_getting_started() {
     {
         QString detail;
         bool configured = false;
-        auto bench = stored_rig_config(db);
         if (!bench) {
             detail = tr("The saved bench cannot be read (%1): correct it under Settings.")
                          .arg(q(bench.error().message));
@@ -308,7 +309,7 @@ void HomePage::refresh_getting_started() {
         set_step(BenchStep, configured, detail);
     }
 
-    const bool simulated_bench = context_.rig_config().fully_simulated();
+    const bool simulated_bench = !bench || bench->fully_simulated();
     // 2. A reference sensor whose current calibration certificate is not past its due date.
     {
         const std::string today = db.today();
@@ -424,11 +425,9 @@ void HomePage::refresh_getting_started() {
         open.limit = 1;
         auto started = store::list_sessions(db, open);
         // The simulated bench characterises the planes a calibration needs as it goes; a real
-        // bench needs them characterised first (calibration_setup.hpp refuses otherwise). The
-        // bench as step 1 shows it: the one Settings saved.
-        auto saved_bench = stored_rig_config(db);
+        // bench needs them characterised first (calibration_setup.hpp refuses otherwise).
         QString detail =
-            (!saved_bench || saved_bench->fully_simulated())
+            simulated_bench
                 ? tr("Under Calibrate, choose the device, the reference sensor and the plan, "
                      "then follow the prompts. The planes are characterised with the laser "
                      "vibrometer during the calibration when they need it.")

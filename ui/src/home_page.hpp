@@ -54,7 +54,9 @@ private:
     };
     QGroupBox* build_getting_started();
     /// Shows the checklist while no calibration is completed, each step read from the database.
-    void refresh_getting_started();
+    /// `bench`: the one Settings saved (stored_rig_config), which step 1 shows and the other
+    /// steps' advice follows.
+    void refresh_getting_started(const Result<rig::RigConfig>& bench);
     void set_step(Step step, bool done, const QString& detail);
 
     AppContext& context_;

@@ -21,6 +21,7 @@
 
 #include <QAction>
 #include <QCloseEvent>
+#include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -64,7 +65,10 @@ QIcon application_icon() {
 MainWindow::MainWindow(AppContext& context, QWidget* parent)
     : QMainWindow(parent), context_(context) {
     setObjectName(QStringLiteral("mainWindow"));
-    setWindowIcon(application_icon());
+    // The icon of every window of the application (dialogs and the guides too), drawn once.
+    if (QGuiApplication::windowIcon().isNull()) {
+        QGuiApplication::setWindowIcon(application_icon());
+    }
     build();
     connect(&context_, &AppContext::userChanged, this, &MainWindow::update_help_shortcut);
     auto users_list = store::list_users(context_.db());
@@ -251,7 +255,6 @@ void MainWindow::update_help_shortcut() {
 void MainWindow::show_guide(Guide guide) {
     if (!guide_viewer_) {
         guide_viewer_ = new GuideViewer(this);
-        guide_viewer_->setWindowIcon(windowIcon());
     }
     guide_viewer_->show_guide(guide);
     guide_viewer_->show();

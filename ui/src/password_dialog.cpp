@@ -82,16 +82,10 @@ void PasswordDialog::change() {
         return;
     }
     set_busy(true);
-    worker_ = run_in_background(
-        this,
-        [plan = *plan, old = current_->text().toStdString(),
-         fresh = new_password_->text().toStdString()] {
-            return session::prepare_password_change(plan, std::string_view(old), fresh);
-        },
-        [this, plan = *plan](Result<std::string> hash) {
+    worker_ = change_password_in_background(
+        this, context_.db(), *plan, current_->text().toStdString(),
+        new_password_->text().toStdString(), [this](const Result<bool>& applied) {
             set_busy(false);
-            auto applied = hash ? session::apply_password_change(context_.db(), plan, *hash)
-                                : Result<bool>(hash.error());
             if (!applied) {
                 show_error(error_, sentence(applied.error()));
                 current_->setFocus();

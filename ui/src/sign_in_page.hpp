@@ -1,8 +1,9 @@
 // The sign-in screen: username and password, checked off the GUI thread (Argon2id takes about
 // 100 ms on purpose), with the reason a sign-in failed shown under the form.
 //
-// Also the two small helpers the account screens (sign-in, first start, users) share: running the
-// slow password work on a thread of its own, and an error label.
+// Also the small helpers the account screens (sign-in, first start, users, change my password)
+// share: running the slow password work on a thread of its own, a password change, and an error
+// label.
 #pragma once
 
 #include <triaxcal/engine/result.hpp>
@@ -18,6 +19,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <type_traits>
 #include <utility>
 
@@ -45,6 +47,27 @@ QThread* run_in_background(QObject* receiver, Work work, Done done) {
     QObject::connect(thread, &QThread::finished, thread, &QObject::deleteLater);
     thread->start();
     return thread;
+}
+
+/// A password change as session::plan_password_change authorised it: the slow part (the old
+/// password checked, the policy, the hash) on a thread of its own, then the new hash stored on
+/// `receiver`'s thread and `done(Result<bool>)` called with the outcome. The Users screen (an
+/// administrator's reset) and Change my password share it.
+template <class Done>
+QThread* change_password_in_background(QObject* receiver, store::Database& db,
+                                       const session::PasswordChangePlan& plan,
+                                       std::optional<std::string> old_password,
+                                       std::string new_password, Done done) {
+    return run_in_background(
+        receiver,
+        [plan, old = std::move(old_password), fresh = std::move(new_password)] {
+            return session::prepare_password_change(
+                plan, old ? std::optional<std::string_view>(*old) : std::nullopt, fresh);
+        },
+        [&db, plan, done = std::move(done)](Result<std::string> hash) mutable {
+            done(hash ? session::apply_password_change(db, plan, *hash)
+                      : Result<bool>(hash.error()));
+        });
 }
 
 /// A core error message ("the password has 6 characters: use at least 10") as a sentence.

@@ -472,17 +472,10 @@ void UsersPage::reset_password() {
         old_password = reset_current_->text().toStdString();
     }
     set_busy(true);
-    worker_ = run_in_background(
-        this,
-        [plan = *plan, old_password, p = reset_password_->text().toStdString()] {
-            return session::prepare_password_change(
-                plan, old_password ? std::optional<std::string_view>(*old_password) : std::nullopt,
-                p);
-        },
-        [this, plan = *plan](Result<std::string> hash) {
+    worker_ = change_password_in_background(
+        this, context_.db(), *plan, old_password, reset_password_->text().toStdString(),
+        [this, plan = *plan](const Result<bool>& applied) {
             set_busy(false);
-            auto applied = hash ? session::apply_password_change(context_.db(), plan, *hash)
-                                : Result<bool>(hash.error());
             if (!applied) {
                 show_error(reset_error_, sentence(applied.error()));
                 status_->clear();

@@ -405,34 +405,29 @@ Result<VerifyReport> verify_certificate_file(store::Database& db, const QByteArr
             report.problems.push_back(identity.error().message);
         }
     }
-    auto lab = laboratory_certificate(db);
-    if (!lab) {
-        return lab.error();
+    // The laboratory's current key, or one it replaced: a key change does not make the
+    // certificates issued before it unverifiable.
+    auto ours = laboratory_certificates(db);
+    if (!ours) {
+        return ours.error();
     }
     if (!signer_pem.empty()) {
-        // The laboratory's current key, or one it replaced: a key change does not make the
-        // certificates issued before it unverifiable.
-        auto earlier = earlier_laboratory_certificates(db);
-        if (!earlier) {
-            return earlier.error();
-        }
         const auto fingerprint = [](const std::string& pem) -> std::optional<std::string> {
             auto summary = report::summarize_certificate(pem);
             return summary ? std::optional<std::string>(summary->fingerprint_sha256)
                            : std::nullopt;
         };
         const auto signer = fingerprint(signer_pem);
-        const bool current = signer && *lab && fingerprint(**lab) == signer;
-        const bool replaced =
-            signer && !current &&
-            std::any_of(earlier->begin(), earlier->end(),
-                        [&](const std::string& pem) { return fingerprint(pem) == signer; });
-        if (replaced) {
-            report.earlier_key = true;
-        } else if (!current) {
+        const auto match =
+            signer ? std::find_if(ours->begin(), ours->end(),
+                                  [&](const std::string& pem) { return fingerprint(pem) == signer; })
+                   : ours->end();
+        if (match == ours->end()) {
             report.problems.push_back(
                 "it is not signed with this laboratory's key (signer: " + report.signer_subject +
                 ")");
+        } else {
+            report.earlier_key = match != ours->begin();
         }
     }
     const std::string sha = report::sha256_hex(bytes);

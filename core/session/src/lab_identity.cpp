@@ -112,12 +112,18 @@ Result<std::optional<std::string>> laboratory_certificate(store::Database& db) {
     return *id ? std::optional<std::string>((*id)->certificate_pem) : std::nullopt;
 }
 
-Result<std::vector<std::string>> earlier_laboratory_certificates(store::Database& db) {
+Result<std::vector<std::string>> laboratory_certificates(store::Database& db) {
     auto id = read_identity(db);
     if (!id) {
         return id.error();
     }
-    return *id ? (*id)->earlier_certificates : std::vector<std::string>{};
+    std::vector<std::string> all;
+    if (*id) {
+        all.push_back((*id)->certificate_pem);
+        all.insert(all.end(), (*id)->earlier_certificates.begin(),
+                   (*id)->earlier_certificates.end());
+    }
+    return all;
 }
 
 Result<report::LabKey> laboratory_key(store::Database& db) {

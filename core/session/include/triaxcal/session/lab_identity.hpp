@@ -21,10 +21,10 @@ namespace triaxcal::session {
 /// The laboratory's certificate (PEM), or nothing before a key exists.
 Result<std::optional<std::string>> laboratory_certificate(store::Database& db);
 
-/// The laboratory's certificates before the current one, newest first: installing a new key
-/// keeps the certificate it replaces here, so the certificates issued with the earlier key
-/// still verify (verify_certificate_file) after a key change.
-Result<std::vector<std::string>> earlier_laboratory_certificates(store::Database& db);
+/// Every certificate the laboratory has signed with: the current one first, then those of the
+/// keys it replaced, newest first (empty before a key exists). Installing a new key keeps the
+/// one it replaces here, so what was issued with it still verifies (verify_certificate_file).
+Result<std::vector<std::string>> laboratory_certificates(store::Database& db);
 
 /// The key and certificate; an error says what is missing (no key yet, the key file unreadable,
 /// the key not matching the certificate).
